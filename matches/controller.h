@@ -39,6 +39,9 @@ class RobotController {
   /// The walking velocity (m/s forward, m/s left, rad/s) the robot is asked for at the moment,
   /// as its gait model predicts it for the command; none when it is not asked to walk.
   virtual std::optional<Eigen::Vector3d> commanded_velocity() const { return std::nullopt; }
+  /// Restarts the robot software from scratch, as a handler who stands a fallen robot up and
+  /// reboots it would; controllers without state have nothing to restart.
+  virtual void restart() {}
 };
 
 /// Holds the robot's standing pose at full stiffness.
@@ -60,9 +63,7 @@ class MotionController : public RobotController {
   robots::JointRequest tick(robots::TimeUs now_us, const robots::JointSensorData& joints,
                             const std::optional<robots::ImuData>& imu) override;
   const agent::MotionControl& motion() const { return *motion_; }
-  /// Restarts the robot software's motion layer from scratch, as a handler who stands a fallen
-  /// robot up and reboots it would.
-  void restart();
+  void restart() override;
   void telemetry(std::vector<std::pair<std::string, double>>* signals) const override;
   std::optional<Eigen::Vector3d> commanded_velocity() const override;
   /// A kick request from a scenario; it rides on the script's requests from the next tick on.

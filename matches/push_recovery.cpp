@@ -1,5 +1,6 @@
 #include "matches/push_recovery.h"
 
+#include "matches/controller.h"
 #include "matches/robot_stats.h"
 
 #include <cmath>
@@ -24,8 +25,9 @@ const Eigen::Vector3d kParkedPivot_m(0.0, -8.0, 2.8);
 
 }  // namespace
 
-PushRecovery::PushRecovery(const PushRecoveryConfig& config, world::World& world, double robot_mass_kg)
-    : config_(config), robot_mass_kg_(robot_mass_kg) {
+PushRecovery::PushRecovery(const PushRecoveryConfig& config, world::World& world, double robot_mass_kg,
+                           RobotController* robot)
+    : config_(config), robot_mass_kg_(robot_mass_kg), robot_(robot) {
   for (std::size_t i = 0; i < config_.pushes.size(); ++i)
     if (config_.pushes[i].retraction_m > 0.75 * config_.rope_length_m)
       throw config::Error("push_recovery.pushes[" + std::to_string(i) +
@@ -83,9 +85,10 @@ void PushRecovery::tick(const world::GroundTruth& truth, world::World& world) {
                        {"metric_M", metric}});
     park(world);
     if (fell_) {
-      // put the robot back on its feet where it lies, for the next push
+      // a handler stands the robot up where it lies and restarts it, for the next push
       world.place_robot(config_.robot, {r.X_FieldTrunk.translation().x(), r.X_FieldTrunk.translation().y(),
                                         world::heading_rad(r.X_FieldTrunk), 0.0});
+      robot_->restart();
     }
     ++next_;
     phase_ = next_ < config_.pushes.size() ? Phase::waiting : Phase::idle;

@@ -16,6 +16,8 @@
 
 namespace matches {
 
+class RobotController;
+
 struct PushSpec {
   double mass_kg = 3.0;
   double retraction_m = 0.5;       ///< D: horizontal distance the bob is pulled back
@@ -59,8 +61,10 @@ struct PushRecoveryConfig {
 /// Drives the challenge from the runner: one call per control tick, on ground truth.
 class PushRecovery {
  public:
-  /// Adds the pendulum to `world`; throws config::Error for a retraction beyond 0.75 L.
-  PushRecovery(const PushRecoveryConfig& config, world::World& world, double robot_mass_kg);
+  /// Adds the pendulum to `world`; throws config::Error for a retraction beyond 0.75 L. `robot`
+  /// drives the pushed robot: after a fall it is stood up and restarted, so that every push of
+  /// a series meets a robot walking on the spot (not one still in its get-up motion).
+  PushRecovery(const PushRecoveryConfig& config, world::World& world, double robot_mass_kg, RobotController* robot);
 
   void tick(const world::GroundTruth& truth, world::World& world);
   bool done() const { return next_ >= config_.pushes.size() && phase_ == Phase::idle; }
@@ -74,6 +78,7 @@ class PushRecovery {
 
   PushRecoveryConfig config_;
   double robot_mass_kg_;
+  RobotController* robot_;
   int prop_ = -1;
   Phase phase_ = Phase::waiting;
   std::size_t next_ = 0;

@@ -231,10 +231,10 @@ nlohmann::json run_match(const MatchConfig& match, const RunOptions& options) {
 
   std::optional<PushRecovery> push_recovery;
   if (match.push_recovery.enabled) {
-    if (match.push_recovery.robot >= world.num_robots())
-      throw config::Error(options.match_file.string() + ": push_recovery.robot: no robot " +
-                          std::to_string(match.push_recovery.robot));
-    push_recovery.emplace(match.push_recovery, world, world.robot_model(match.push_recovery.robot).total_mass_kg());
+    const int r = match.push_recovery.robot;
+    if (r >= world.num_robots())
+      throw config::Error(options.match_file.string() + ": push_recovery.robot: no robot " + std::to_string(r));
+    push_recovery.emplace(match.push_recovery, world, world.robot_model(r).total_mass_kg(), slots[r].controller.get());
   }
 
   std::optional<GetupTrials> getup;

@@ -262,6 +262,35 @@ TEST(PushRecovery, ReportsEachPushAndTheMetric) {
   EXPECT_NEAR(r["metric_M"].get<double>(), std::sqrt(H) / hc * (3.0 / r["robot_mass_kg"].get<double>()), 1e-3);
 }
 
+TEST(PushRecovery, AFallenRobotIsRestartedForTheNextPush) {
+  // the walking robot software: a robot knocked over starts its get-up motion, which would
+  // knock it over again once the handler has stood it up, unless it is restarted
+  matches::Overrides o;
+  o.set = {"push_recovery.observe_s=3", "push_recovery.pause_s=3"};
+  const fs::path file = fs::path(ADULTSIM_DATA_DIR) / "matches/scenarios/push_recovery.yaml";
+  matches::MatchConfig m = matches::load_match(file, o);
+  m.push_recovery.pushes = {{5.0, 1.3, "front"}, {3.0, 0.3, "back"}};
+  matches::RunOptions options{file, temp_dir("push_restart"), robots::RobotModel::default_robots_dir(), false, 1, {}};
+  const nlohmann::json r = matches::run_match(m, options)["push_recovery"];
+  ASSERT_EQ(r["pushes"].size(), 2u);
+  EXPECT_FALSE(r["pushes"][0]["absorbed"].get<bool>());
+  EXPECT_TRUE(r["pushes"][1]["absorbed"].get<bool>());
+}
+
+TEST(PushRecovery, TheOpenLoopScenarioDiffersOnlyInTheBalanceLayer) {
+  const fs::path dir = fs::path(ADULTSIM_DATA_DIR) / "matches/scenarios";
+  const matches::MatchConfig closed = matches::load_match(dir / "push_recovery.yaml", {});
+  const matches::MatchConfig open = matches::load_match(dir / "push_recovery_open_loop.yaml", {});
+  EXPECT_TRUE(closed.teams[0].players[0].motion.capture_step.enabled);
+  EXPECT_FALSE(open.teams[0].players[0].motion.capture_step.enabled);
+  ASSERT_EQ(open.push_recovery.pushes.size(), closed.push_recovery.pushes.size());
+  for (std::size_t i = 0; i < open.push_recovery.pushes.size(); ++i) {
+    EXPECT_EQ(open.push_recovery.pushes[i].mass_kg, closed.push_recovery.pushes[i].mass_kg) << i;
+    EXPECT_EQ(open.push_recovery.pushes[i].retraction_m, closed.push_recovery.pushes[i].retraction_m) << i;
+    EXPECT_EQ(open.push_recovery.pushes[i].direction, closed.push_recovery.pushes[i].direction) << i;
+  }
+}
+
 TEST(PushRecovery, RetractionBeyondTheRulesIsRejected) {
   matches::Overrides o;
   o.set = {"push_recovery.pushes[0].retraction_m=1.4"};
