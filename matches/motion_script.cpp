@@ -12,7 +12,7 @@ agent::MotionRequest ScriptPlayer::at(robots::TimeUs now_us) {
   const RandomCommands& r = script_.random;
   if (r.enabled && now_us >= robots::from_seconds(r.start_s)) {
     if (next_random_us_ < 0 || now_us >= next_random_us_) {
-      for (int i = 0; i < 3; ++i) random_velocity_[i] = rng_.uniform(-1.0, 1.0);
+      for (int i = 0; i < 3; ++i) random_velocity_[i] = r.range[i] * rng_.uniform(-1.0, 1.0);
       next_random_us_ = now_us + robots::from_seconds(r.period_s);
     }
     request.gait.walk = true;

@@ -23,16 +23,19 @@ struct ScriptStep {
   }
 };
 
-/// Random omnidirectional commands over the full range, a new one every `period_s`.
+/// Random omnidirectional commands, a new one every `period_s`: each axis (forward, left, turn)
+/// uniform in [-range, range] (the full range by default; 0 leaves an axis out).
 struct RandomCommands {
   bool enabled = false;
   double start_s = 1.0;
   double period_s = 2.0;
+  Eigen::Vector3d range = Eigen::Vector3d::Ones();
   template <class V>
   void visit(V& v) {
     v("enabled", enabled);
     v("start_s", start_s, {0.0, 1e6});
     v("period_s", period_s, {0.1, 1e3});
+    v("range", range, {0.0, 1.0});
   }
 };
 

@@ -4,8 +4,10 @@
 
 namespace matches {
 
-void RobotStats::update(robots::TimeUs now_us, const world::GroundTruthRobot& r, bool measuring,
+void RobotStats::update(const world::GroundTruth& truth, int robot, bool measuring,
                         const std::optional<Eigen::Vector3d>& commanded_mps) {
+  const robots::TimeUs now_us = truth.time_us;
+  const world::GroundTruthRobot& r = truth.robots.at(robot);
   const Eigen::Vector2d xy = r.X_FieldTrunk.translation().head<2>();
   const double yaw = world::heading_rad(r.X_FieldTrunk);
   if (measuring && has_previous_) {
@@ -31,6 +33,13 @@ void RobotStats::update(robots::TimeUs now_us, const world::GroundTruthRobot& r,
       fallen_ = true;
       ++falls_;
       upright_since_us_ = -1;
+      nlohmann::json nearest;
+      for (std::size_t i = 0; i < truth.robots.size(); ++i) {
+        if (static_cast<int>(i) == robot) continue;
+        const double d = (truth.robots[i].X_FieldTrunk.translation().head<2>() - xy).norm();
+        if (nearest.is_null() || d < nearest.get<double>()) nearest = d;
+      }
+      fall_log_.push_back({{"time_s", robots::to_seconds(now_us)}, {"nearest_robot_m", nearest}});
     }
     return;
   }
@@ -53,7 +62,8 @@ nlohmann::json RobotStats::to_json() const {
                       {"max_tilt_rad", max_tilt_rad_},
                       {"mean_velocity_mps", {{"x", travelled_local_m_.x() / t_s}, {"y", travelled_local_m_.y() / t_s}}},
                       {"mean_yaw_rate_radps", turned_rad_ / t_s},
-                      {"distance_m", distance_m_}};
+                      {"distance_m", distance_m_},
+                      {"fall_log", fall_log_}};
   if (commanded_) {
     // what the gait model promises for the commands over the window, to compare with the above
     j["commanded_velocity_mps"] = {{"x", commanded_integral_.x() / t_s}, {"y", commanded_integral_.y() / t_s}};

@@ -23,9 +23,10 @@ constexpr robots::TimeUs kUprightFor_us = 500'000;
 
 class RobotStats {
  public:
-  /// `measuring`: this tick is inside the window of the mean velocities.
-  /// `commanded_mps`: the walking velocity the robot is asked for (m/s, m/s, rad/s), if any.
-  void update(robots::TimeUs now_us, const world::GroundTruthRobot& robot, bool measuring,
+  /// Robot `robot` of `truth`. `measuring`: this tick is inside the window of the mean
+  /// velocities. `commanded_mps`: the walking velocity the robot is asked for (m/s, m/s, rad/s),
+  /// if any.
+  void update(const world::GroundTruth& truth, int robot, bool measuring,
               const std::optional<Eigen::Vector3d>& commanded_mps = std::nullopt);
   nlohmann::json to_json() const;
 
@@ -36,6 +37,9 @@ class RobotStats {
  private:
   bool fallen_ = false;
   int falls_ = 0;
+  // per fall: when (s) and how far the nearest other robot's trunk was (m; none without one),
+  // to tell falls of the gait from collisions
+  nlohmann::json fall_log_ = nlohmann::json::array();
   robots::TimeUs upright_since_us_ = -1;
   double min_trunk_height_m_ = 1e9;
   double max_tilt_rad_ = 0.0;

@@ -400,7 +400,7 @@ nlohmann::json run_match(const MatchConfig& match, const RunOptions& options) {
         if (kicks) kicks->tick(gt, world);
         if (match.telemetry.enabled) log_telemetry(gt);
         for (std::size_t i = 0; i < slots.size(); ++i)
-          slots[i].stats.update(world.time_us(), gt.robots[i], world.time_us() >= measure_from_us,
+          slots[i].stats.update(gt, static_cast<int>(i), world.time_us() >= measure_from_us,
                                 slots[i].controller->commanded_velocity());
         {
           // the robots' control ticks side by side: each reads its own sensors and writes its own request
@@ -456,7 +456,7 @@ nlohmann::json run_match(const MatchConfig& match, const RunOptions& options) {
       }
     }
     const world::GroundTruth gt = world.ground_truth();
-    for (std::size_t i = 0; i < slots.size(); ++i) slots[i].stats.update(world.time_us(), gt.robots[i], true);
+    for (std::size_t i = 0; i < slots.size(); ++i) slots[i].stats.update(gt, static_cast<int>(i), true);
     if (video) video->finish(*pool, &profile.video_cpu_s);
   } catch (const std::exception& e) {
     if (options.progress && on_terminal) std::fprintf(stderr, "\n");

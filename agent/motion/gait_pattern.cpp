@@ -40,6 +40,8 @@ double left_load_share(double phase_rad, double d) {
 Eigen::Vector3d limited_command(const GaitParams& params, const Eigen::Vector3d& velocity) {
   Eigen::Vector3d g = velocity.cwiseMax(-1.0).cwiseMin(1.0);
   if (g.norm() > params.max_command_norm) g *= params.max_command_norm / g.norm();
+  const double sum = std::abs(g.x()) + std::abs(g.y()) + params.command_sum_turn_weight * std::abs(g.z());
+  if (sum > params.max_command_sum) g *= params.max_command_sum / sum;
   return g;
 }
 

@@ -63,6 +63,12 @@ struct GaitParams {
   /// Largest Euclidean norm of the normalised command: a command beyond it (full speed on two
   /// axes at once, say) is scaled down to it, keeping its direction.
   double max_command_norm = 0.8;
+  /// Largest weighted sum |g_x| + |g_y| + w |g_z| of the normalised command, w the turn weight:
+  /// a combined command beyond it is scaled down, keeping its direction; a single axis up to
+  /// max_command_norm passes. Walking forward and sideways at once at the norm limit alone
+  /// fell every 40 s of random commands, forward and turning every 400 s (docs/gait.md).
+  double max_command_sum = 0.8;
+  double command_sum_turn_weight = 0.5;
   /// Acceleration limits of the normalised command (1/s; facts §8: ~0.6).
   Eigen::Vector3d command_acceleration_per_s = Eigen::Vector3d(0.6, 0.6, 0.6);
   /// Rate limits of the CPG step size (m/s, m/s, rad/s): how fast a Capture Step plan, or the
@@ -102,6 +108,8 @@ struct GaitParams {
     v("halt_neck_yaw_rad", halt_neck_yaw_rad, config::Range{-3.0, 3.0});
     v("halt_head_pitch_rad", halt_head_pitch_rad, config::Range{-3.0, 3.0});
     v("max_command_norm", max_command_norm, config::Range{0.1, 1.8});
+    v("max_command_sum", max_command_sum, config::Range{0.1, 3.0});
+    v("command_sum_turn_weight", command_sum_turn_weight, config::Range{0.0, 1.0});
     v("command_acceleration_per_s", command_acceleration_per_s, config::Range{0.01, 100.0});
     v("step_size_rate", step_size_rate, config::Range{0.01, 100.0});
     v("blend_time_s", blend_time_s, config::Range{0.01, 10.0});
@@ -134,7 +142,7 @@ double lift_profile(double leg_phase_rad, double double_support_rad);
 double left_load_share(double phase_rad, double double_support_rad);
 
 /// The normalised command the gait walks for `velocity`: each axis clamped to [-1, 1], then
-/// scaled down to `max_command_norm` if beyond it.
+/// scaled down to `max_command_norm` and to `max_command_sum` if beyond them.
 Eigen::Vector3d limited_command(const GaitParams& params, const Eigen::Vector3d& velocity);
 
 /// The CPG at gait phase `phase_rad` for step size `step_size` (x m, y m, yaw rad) and filtered

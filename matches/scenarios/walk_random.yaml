@@ -1,6 +1,8 @@
 # One robot walks for 10 minutes under random omnidirectional commands over the full range
 # ([-1, 1] on each axis), a new one every 2 s; result.json counts its falls. The seed
-# (--seed N) picks the commands and the sensor noise.
+# (--seed N) picks the commands and the sensor noise. script.random.range scales each axis's
+# range (forward, left, turn), e.g. --set teams[0].players[0].script.random.range=[1,1,0]
+# for no turning.
 name: walk_random
 duration_s: 600
 measure_from_s: 0

@@ -24,3 +24,7 @@ adultsim_test(matches_vision_match_test
 adultsim_test(matches_getup_trials_test
   SOURCES getup_trials_test.cpp
   LIBS matches)
+
+adultsim_test(matches_robot_stats_test
+  SOURCES robot_stats_test.cpp
+  LIBS matches)

@@ -45,6 +45,26 @@ class GaitTest : public ::testing::Test {
 
 GaitCommand walk(double x, double y, double yaw) { return {true, Eigen::Vector3d(x, y, yaw)}; }
 
+TEST(LimitedCommand, SingleAxesPassAndCombinedCommandsAreScaledByTheirWeightedSum) {
+  GaitParams params;
+  params.max_command_norm = 0.8;
+  params.max_command_sum = 0.8;
+  params.command_sum_turn_weight = 0.5;
+  EXPECT_TRUE(limited_command(params, Eigen::Vector3d(0.8, 0.0, 0.0)).isApprox(Eigen::Vector3d(0.8, 0.0, 0.0)));
+  EXPECT_TRUE(limited_command(params, Eigen::Vector3d(0.0, -0.8, 0.0)).isApprox(Eigen::Vector3d(0.0, -0.8, 0.0)));
+  EXPECT_TRUE(limited_command(params, Eigen::Vector3d(0.0, 0.0, 2.0)).isApprox(Eigen::Vector3d(0.0, 0.0, 0.8)))
+      << "clamped to 1, then to the norm";
+  // forward and sideways at once: within the norm (0.57 each) but beyond the sum
+  const Eigen::Vector3d diagonal = limited_command(params, Eigen::Vector3d(0.57, 0.57, 0.0));
+  EXPECT_NEAR(diagonal.x(), 0.4, 1e-9);
+  EXPECT_NEAR(diagonal.y(), 0.4, 1e-9);
+  // a turn counts half: forward 0.6 with turn 0.4 is at the sum and passes
+  EXPECT_TRUE(limited_command(params, Eigen::Vector3d(0.6, 0.0, -0.4)).isApprox(Eigen::Vector3d(0.6, 0.0, -0.4)));
+  const Eigen::Vector3d wide = limited_command(params, Eigen::Vector3d(0.5, 0.3, 0.4));
+  EXPECT_NEAR(std::abs(wide.x()) + std::abs(wide.y()) + 0.5 * std::abs(wide.z()), 0.8, 1e-9);
+  EXPECT_NEAR(wide.x() / wide.z(), 0.5 / 0.4, 1e-9) << "the direction is kept";
+}
+
 TEST_F(GaitTest, StandingIsTheRobotsStandingPoseAndDoesNotMove) {
   Gait gait = make_gait();
   robots::JointRequest request;

@@ -1,0 +1,41 @@
+#include "matches/robot_stats.h"
+
+#include <gtest/gtest.h>
+
+namespace {
+
+world::GroundTruthRobot standing_at(double x_m, double y_m) {
+  world::GroundTruthRobot r;
+  r.X_FieldTrunk.translation() = Eigen::Vector3d(x_m, y_m, 0.7);
+  r.left_foot_on_ground = r.right_foot_on_ground = true;
+  return r;
+}
+
+TEST(RobotStats, EachFallIsLoggedWithTheNearestOtherRobot) {
+  world::GroundTruth truth;
+  truth.robots = {standing_at(0.0, 0.0), standing_at(3.0, 4.0), standing_at(0.3, -0.4)};
+  matches::RobotStats stats;
+  for (int tick = 0; tick < 10; ++tick) {
+    truth.time_us = tick * 10'000;
+    if (tick == 5) truth.robots[0].tilt_rad = 1.4;  // it falls, and stays down
+    stats.update(truth, 0, true);
+  }
+  EXPECT_EQ(stats.falls(), 1);
+  const nlohmann::json log = stats.to_json()["fall_log"];
+  ASSERT_EQ(log.size(), 1u);
+  EXPECT_DOUBLE_EQ(log[0]["time_s"].get<double>(), 0.05);
+  EXPECT_NEAR(log[0]["nearest_robot_m"].get<double>(), 0.5, 1e-12) << "the robot 0.5 m away, not the one 5 m away";
+}
+
+TEST(RobotStats, AFallWithNoOtherRobotHasNoNearestDistance) {
+  world::GroundTruth truth;
+  truth.robots = {standing_at(0.0, 0.0)};
+  truth.robots[0].other_part_on_ground = true;
+  matches::RobotStats stats;
+  stats.update(truth, 0, true);
+  const nlohmann::json log = stats.to_json()["fall_log"];
+  ASSERT_EQ(log.size(), 1u);
+  EXPECT_TRUE(log[0]["nearest_robot_m"].is_null());
+}
+
+}  // namespace
