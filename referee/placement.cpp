@@ -73,6 +73,7 @@ Eigen::Vector2d Referee::Impl::relocation_spot(int robot, const std::vector<Eige
 
 void Referee::Impl::clear_ball_spot(const Eigen::Vector2d& spot) {
   const double clearance = config.ball_clearance_m;
+  std::vector<Eigen::Vector2d> taken;
   for (std::size_t i = 0; i < robots.size(); ++i) {
     const int robot = static_cast<int>(i);
     if (!robots[i].active()) continue;
@@ -81,12 +82,31 @@ void Referee::Impl::clear_ball_spot(const Eigen::Vector2d& spot) {
     // straight away from the ball; a robot right on the spot steps towards the field's centre, or its own half
     Eigen::Vector2d away = d;
     if (away.norm() < 1e-6) away = spot.norm() > 1e-6 ? Eigen::Vector2d(-spot) : Eigen::Vector2d(-attack_sign(team_of(robot)), 0.0);
-    const Eigen::Vector2d target = clamp_to_field(field, spot + clearance * away.normalized());
+    const Eigen::Vector2d target = free_spot_around(spot, clearance, std::atan2(away.y(), away.x()), robot, taken);
+    taken.push_back(target);
     place_robot(robot, target, trunk_yaw(robot));
     record(EventKind::kBallPlaced, team_of(robot), robot,
-           "moved to (" + fixed(target.x()) + ", " + fixed(target.y()) + "), " + fixed(clearance) +
+           "moved to (" + fixed(target.x()) + ", " + fixed(target.y()) + "), " + fixed((target - spot).norm()) +
                " m from the placed ball");
   }
+}
+
+// On the circle of `radius` around `centre`, the free spot nearest to the direction
+// `direction_rad` (every 15 degrees either way), then the same on circles further out, every
+// spot_clearance_m: two robots moved away from the ball together must not land on each other.
+Eigen::Vector2d Referee::Impl::free_spot_around(const Eigen::Vector2d& centre, double radius, double direction_rad,
+                                               int robot, const std::vector<Eigen::Vector2d>& taken) const {
+  constexpr double kAngleStep_rad = M_PI / 12.0;
+  const Eigen::Vector2d first = clamp_to_field(field, centre + radius * Eigen::Vector2d(std::cos(direction_rad), std::sin(direction_rad)));
+  for (int ring = 0; ring < 4; ++ring) {
+    const double r = radius + ring * config.spot_clearance_m;
+    for (int k = 0; k <= 24; ++k) {
+      const double angle = direction_rad + ((k + 1) / 2) * kAngleStep_rad * (k % 2 == 1 ? 1.0 : -1.0);
+      const Eigen::Vector2d p = clamp_to_field(field, centre + r * Eigen::Vector2d(std::cos(angle), std::sin(angle)));
+      if ((p - centre).norm() >= radius - 1e-9 && spot_free(p, robot, taken)) return p;
+    }
+  }
+  return first;
 }
 
 Eigen::Vector2d Referee::Impl::throw_in_spot(const Eigen::Vector3d& exit) const {

@@ -173,6 +173,8 @@ struct Referee::Impl {
   Eigen::Vector2d reentry_spot(int robot, const std::vector<Eigen::Vector2d>& taken) const;
   Eigen::Vector2d relocation_spot(int robot, const std::vector<Eigen::Vector2d>& taken) const;
   void clear_ball_spot(const Eigen::Vector2d& spot_m);
+  Eigen::Vector2d free_spot_around(const Eigen::Vector2d& centre_m, double radius_m, double direction_rad, int robot,
+                                   const std::vector<Eigen::Vector2d>& taken) const;
   Eigen::Vector2d throw_in_spot(const Eigen::Vector3d& exit_m) const;
   Eigen::Vector2d goal_kick_spot(const Eigen::Vector3d& exit_m) const;
   Eigen::Vector2d corner_spot(const Eigen::Vector3d& exit_m) const;

@@ -15,6 +15,8 @@ namespace {
 constexpr double kShapeMargin_m = 0.002;
 // how much torque the coupling and limit rows may transmit
 constexpr double kConstraintTorque_Nm = 400.0;
+// a trunk faster than this has been shot out by the solver (bodies put inside each other)
+constexpr double kRunawaySpeed_mps = 30.0;
 
 btVector3 bt(const Eigen::Vector3d& v) { return btVector3(v.x(), v.y(), v.z()); }
 Eigen::Vector3d eig(const btVector3& v) { return Eigen::Vector3d(v.x(), v.y(), v.z()); }
@@ -265,6 +267,10 @@ void HumanoidBody::post_step(robots::TimeUs now_us, double dt_s) {
   if (!std::isfinite(base.x()) || !std::isfinite(base.y()) || !std::isfinite(base.z()) || base.length() > 1e3)
     throw PhysicsError("physics blow-up: " + name_ + " trunk at a non-finite or runaway position at t = " +
                        std::to_string(robots::to_seconds(now_us)) + " s");
+  // no fall or kick moves a trunk this fast: interpenetrating bodies pushed apart do
+  if (body_->getBaseVel().length() > kRunawaySpeed_mps)
+    throw PhysicsError("physics blow-up: " + name_ + " trunk at " + std::to_string(body_->getBaseVel().length()) +
+                       " m/s at t = " + std::to_string(robots::to_seconds(now_us)) + " s");
 
   robots::JointSensorData sample;
   sample.stamp_us = now_us;

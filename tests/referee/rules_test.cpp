@@ -225,6 +225,27 @@ TEST(referee_rules, PlacedBallIsClearedOfRobots) {
   EXPECT_EQ(g.count(EventKind::kBallPlaced), 1);
 }
 
+TEST(referee_rules, RobotsClearedFromThePlacedBallDoNotLandOnEachOther) {
+  // two robots side by side near the throw-in spot, both in the same direction from it
+  ScriptedGame g(no_stuck());
+  g.to_live_ball(2.0, 4.0);
+  set_pose(g.truth.robots[2], 2.4, 4.1);
+  set_pose(g.truth.robots[3], 2.5, 4.15);
+  g.touch(3);
+  g.tick();
+  g.touch(3, false);
+  g.ball_to(2.0, 4.7);
+  const auto moved = commands_of<PlaceRobot>(g.last);
+  ASSERT_EQ(moved.size(), 2u);
+  const Eigen::Vector2d spot(2.0, 4.475);
+  const Eigen::Vector2d a(moved[0].x_m, moved[0].y_m), b(moved[1].x_m, moved[1].y_m);
+  EXPECT_GE((a - b).norm(), RefereeConfig{}.spot_clearance_m) << a.transpose() << " / " << b.transpose();
+  for (const Eigen::Vector2d& p : {a, b}) {
+    EXPECT_GE((p - spot).norm(), 1.0 - 1e-9);
+    EXPECT_LE(std::abs(p.y()), 4.5) << "on the field";
+  }
+}
+
 // ---- ball in play -----------------------------------------------------------------------
 
 TEST(referee_rules, BallInPlayAfterFiveCentimetresOrTenSeconds) {

@@ -310,6 +310,20 @@ TEST(World, ABlowUpIsReportedNotHidden) {
   }
 }
 
+TEST(World, ARobotShotOutOfAnotherIsABlowUp) {
+  // two robots put down inside each other: the solver pushes them apart at tens of m/s, which
+  // must stop the match at once, not 17 s later when one is 1 km away
+  world::World w(world::WorldSpec{}, 10);
+  w.add_robot(op2x(), 0, 1, {-2, 0, 0, 0});
+  w.add_robot(op2x(), 1, 1, {-2, 0.05, 0, 0});
+  try {
+    for (int i = 0; i < 200; ++i) w.step();
+    FAIL() << "expected a PhysicsError";
+  } catch (const world::PhysicsError& e) {
+    EXPECT_NE(std::string(e.what()).find(" m/s at t = "), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 
 namespace {
