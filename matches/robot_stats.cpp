@@ -5,7 +5,7 @@
 namespace matches {
 
 void RobotStats::update(const world::GroundTruth& truth, int robot, bool measuring,
-                        const std::optional<Eigen::Vector3d>& commanded_mps) {
+                        const std::optional<Eigen::Vector3d>& commanded_mps, bool in_play) {
   const robots::TimeUs now_us = truth.time_us;
   const world::GroundTruthRobot& r = truth.robots.at(robot);
   const Eigen::Vector2d xy = r.X_FieldTrunk.translation().head<2>();
@@ -29,7 +29,7 @@ void RobotStats::update(const world::GroundTruth& truth, int robot, bool measuri
   max_tilt_rad_ = std::max(max_tilt_rad_, r.tilt_rad);
   const bool down = is_down(r);
   if (!fallen_) {
-    if (down) {
+    if (down && in_play) {
       fallen_ = true;
       ++falls_;
       upright_since_us_ = -1;

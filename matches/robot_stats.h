@@ -25,9 +25,10 @@ class RobotStats {
  public:
   /// Robot `robot` of `truth`. `measuring`: this tick is inside the window of the mean
   /// velocities. `commanded_mps`: the walking velocity the robot is asked for (m/s, m/s, rad/s),
-  /// if any.
+  /// if any. `in_play`: false while the referee has it removed (penalised, parked beside the
+  /// field): a robot the handler carries off is not falling, whatever it does meanwhile.
   void update(const world::GroundTruth& truth, int robot, bool measuring,
-              const std::optional<Eigen::Vector3d>& commanded_mps = std::nullopt);
+              const std::optional<Eigen::Vector3d>& commanded_mps = std::nullopt, bool in_play = true);
   nlohmann::json to_json() const;
 
   bool fallen() const { return fallen_; }

@@ -38,4 +38,23 @@ TEST(RobotStats, AFallWithNoOtherRobotHasNoNearestDistance) {
   EXPECT_TRUE(log[0]["nearest_robot_m"].is_null());
 }
 
+TEST(RobotStats, ARobotOffTheFieldDoesNotFall) {
+  // parked beside the field while penalised, the robot topples (its get-up motion was still
+  // playing when it was carried off); back in play it falls for real
+  world::GroundTruth truth;
+  truth.robots = {standing_at(0.0, 0.0)};
+  matches::RobotStats stats;
+  truth.robots[0].tilt_rad = 1.4;
+  stats.update(truth, 0, true, std::nullopt, false);
+  EXPECT_EQ(stats.falls(), 0);
+  truth.robots[0].tilt_rad = 0.0;
+  for (int tick = 1; tick < 100; ++tick) {
+    truth.time_us = tick * 10'000;
+    stats.update(truth, 0, true, std::nullopt, true);
+  }
+  truth.robots[0].tilt_rad = 1.4;
+  stats.update(truth, 0, true, std::nullopt, true);
+  EXPECT_EQ(stats.falls(), 1);
+}
+
 }  // namespace
