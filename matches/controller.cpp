@@ -38,10 +38,10 @@ std::optional<Eigen::Vector3d> MotionController::commanded_velocity() const {
   return speed_model_.speed_mps(agent::limited_command(gait_params_, request_.gait.velocity));
 }
 
-void MotionController::telemetry(std::vector<std::pair<std::string, double>>* s) const {
-  const agent::BalanceState& b = motion_->balance();
-  const agent::GaitState& g = motion_->gait_state();
-  const agent::AttitudeEstimate& a = motion_->attitude();
+void motion_telemetry(const agent::MotionControl& motion, std::vector<std::pair<std::string, double>>* s) {
+  const agent::BalanceState& b = motion.balance();
+  const agent::GaitState& g = motion.gait_state();
+  const agent::AttitudeEstimate& a = motion.attitude();
   s->insert(s->end(), {{"est_roll_rad", a.roll_rad},
                        {"est_pitch_rad", a.pitch_rad},
                        {"com_x_m", b.com_m.x()},
@@ -62,8 +62,10 @@ void MotionController::telemetry(std::vector<std::pair<std::string, double>>* s)
                        {"plan_step_y_m", g.plan.foot_step.y()},
                        {"plan_zmp_x_m", g.plan.zmp_m.x()},
                        {"plan_zmp_y_m", g.plan.zmp_m.y()},
-                       {"activity", static_cast<double>(motion_->activity())}});
+                       {"motion_activity", static_cast<double>(motion.activity())}});
 }
+
+void MotionController::telemetry(std::vector<std::pair<std::string, double>>* s) const { motion_telemetry(*motion_, s); }
 
 std::unique_ptr<RobotController> make_controller(const PlayerConfig& player, const robots::RobotModel& model,
                                                  const robots::FieldSpec& field, std::uint64_t seed,

@@ -44,6 +44,10 @@ class RobotController {
   virtual void restart() {}
 };
 
+/// The motion layer's signals for the telemetry log: attitude, balance state, gait and Capture
+/// Step plan, motion activity.
+void motion_telemetry(const agent::MotionControl& motion, std::vector<std::pair<std::string, double>>* signals);
+
 /// Holds the robot's standing pose at full stiffness.
 class StandController : public RobotController {
  public:

@@ -128,6 +128,7 @@ void SoccerController::telemetry(std::vector<std::pair<std::string, double>>* s)
                        {"set_play_phase", static_cast<double>(output_.game.set_play_phase)},
                        {"penalised", output_.game.penalised ? 1.0 : 0.0},
                        {"keep_distance", output_.game.keep_distance ? 1.0 : 0.0}});
+  motion_telemetry(motion_, s);
 }
 
 }  // namespace matches

@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
 
 namespace {
 
@@ -92,6 +93,22 @@ TEST(SoccerMatch, BadPerceptionOrBehaviourFailsAtLoadNamingTheKey) {
   expect_rejected(kOracle, "teams[1].players[0].behaviour=chase", {"teams[1].players[0].behaviour", "chase"});
   expect_rejected(kOracle, "teams[1].players[1].soccer.behaviour=baseline",
                   {"teams[1].players[1].soccer.behaviour", "teams[1].players[1].behaviour"});
+}
+
+TEST(SoccerMatch, TelemetryOfASoccerPlayerHasItsMotionSignalsToo) {
+  const fs::path out = temp_dir("telemetry");
+  matches::Overrides o;
+  o.duration_s = 0.5;
+  o.set = {"telemetry.enabled=true", "telemetry.robot=1"};
+  run(kVsBaseline, o, out);
+  std::ifstream csv(out / "telemetry.csv");
+  std::string header;
+  ASSERT_TRUE(std::getline(csv, header));
+  for (const char* column : {"est_x_m", "command_x", "activity", "est_pitch_rad", "plan_step_x_m", "motion_activity"})
+    EXPECT_NE(("," + header + ",").find(std::string(",") + column + ","), std::string::npos) << column << " in " << header;
+  int rows = 0;
+  for (std::string line; std::getline(csv, line);) ++rows;
+  EXPECT_GE(rows, 40) << "a row per control tick";
 }
 
 TEST(SoccerMatch, EffectiveConfigurationIsAValidMatchFile) {
