@@ -399,13 +399,10 @@ nlohmann::json run_match(const MatchConfig& match, const RunOptions& options) {
         if (getup) getup->tick(gt, world);
         if (kicks) kicks->tick(gt, world);
         if (match.telemetry.enabled) log_telemetry(gt);
-        {
-          const std::vector<referee::RobotRecord> records = ref ? ref->robot_records() : std::vector<referee::RobotRecord>{};
-          for (std::size_t i = 0; i < slots.size(); ++i) {
-            const bool in_play = i >= records.size() || (records[i].penalty == referee::Penalty::kNone && !records[i].sent_off);
-            slots[i].stats.update(gt, static_cast<int>(i), world.time_us() >= measure_from_us,
-                                  slots[i].controller->commanded_velocity(), in_play);
-          }
+        for (std::size_t i = 0; i < slots.size(); ++i) {
+          const int robot = static_cast<int>(i);
+          slots[i].stats.update(gt, robot, world.time_us() >= measure_from_us, slots[i].controller->commanded_velocity(),
+                                !ref || ref->in_play(robot));
         }
         {
           // the robots' control ticks side by side: each reads its own sensors and writes its own request

@@ -301,6 +301,12 @@ bool Referee::receive_return_packet(std::span<const std::uint8_t> bytes) { retur
 const ReturnPacketCounts& Referee::return_packets() const { return impl_->returns; }
 
 bool Referee::finished() const { return impl_->period == Period::kGameOver; }
+
+bool Referee::in_play(int robot) const {
+  if (robot < 0 || robot >= static_cast<int>(impl_->robots.size())) return true;
+  const RobotRecord& r = impl_->robots[robot].record;
+  return r.penalty == Penalty::kNone && !r.sent_off;
+}
 Period Referee::period() const { return impl_->period; }
 GameState Referee::state() const { return impl_->state; }
 SecondaryState Referee::secondary_state() const {

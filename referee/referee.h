@@ -137,6 +137,9 @@ class Referee {
   const ReturnPacketCounts& return_packets() const;
 
   bool finished() const;
+  /// Whether robot `robot` (index as in GroundTruth::robots) is in the game: not penalised and
+  /// not sent off. Every robot is before the first step().
+  bool in_play(int robot) const;
   Period period() const;
   GameState state() const;
   SecondaryState secondary_state() const;

@@ -245,14 +245,22 @@ TEST(RefereedMatch, GcUdpWithoutTheRefereeIsRejected) {
 
 namespace {
 
-TEST(PushRecovery, ReportsEachPushAndTheMetric) {
+// push_recovery.yaml with `set` overrides and these pushes instead of its series
+nlohmann::json run_pushes(const std::vector<std::string>& set, const std::vector<matches::PushSpec>& pushes,
+                          const std::string& out_name) {
   matches::Overrides o;
-  o.set = {"teams[0].players[0].controller=stand", "push_recovery.first_push_s=1", "push_recovery.observe_s=2"};
+  o.set = set;
   const fs::path file = fs::path(ADULTSIM_DATA_DIR) / "matches/scenarios/push_recovery.yaml";
   matches::MatchConfig m = matches::load_match(file, o);
-  m.push_recovery.pushes = {{3.0, 0.3, "front"}, {5.0, 1.3, "back"}};
-  matches::RunOptions options{file, temp_dir("push_out"), robots::RobotModel::default_robots_dir(), false, 1, {}};
-  const nlohmann::json r = matches::run_match(m, options)["push_recovery"];
+  m.push_recovery.pushes = pushes;
+  matches::RunOptions options{file, temp_dir(out_name), robots::RobotModel::default_robots_dir(), false, 1, {}};
+  return matches::run_match(m, options)["push_recovery"];
+}
+
+TEST(PushRecovery, ReportsEachPushAndTheMetric) {
+  const nlohmann::json r =
+      run_pushes({"teams[0].players[0].controller=stand", "push_recovery.first_push_s=1", "push_recovery.observe_s=2"},
+                 {{3.0, 0.3, "front"}, {5.0, 1.3, "back"}}, "push_out");
   ASSERT_EQ(r["pushes"].size(), 2u);
   EXPECT_TRUE(r["pushes"][0]["absorbed"].get<bool>()) << "a stiff standing robot takes a light push";
   EXPECT_FALSE(r["pushes"][1]["absorbed"].get<bool>()) << "5 kg from 1.3 m knows no mercy";
@@ -265,13 +273,8 @@ TEST(PushRecovery, ReportsEachPushAndTheMetric) {
 TEST(PushRecovery, AFallenRobotIsRestartedForTheNextPush) {
   // the walking robot software: a robot knocked over starts its get-up motion, which would
   // knock it over again once the handler has stood it up, unless it is restarted
-  matches::Overrides o;
-  o.set = {"push_recovery.observe_s=3", "push_recovery.pause_s=3"};
-  const fs::path file = fs::path(ADULTSIM_DATA_DIR) / "matches/scenarios/push_recovery.yaml";
-  matches::MatchConfig m = matches::load_match(file, o);
-  m.push_recovery.pushes = {{5.0, 1.3, "front"}, {3.0, 0.3, "back"}};
-  matches::RunOptions options{file, temp_dir("push_restart"), robots::RobotModel::default_robots_dir(), false, 1, {}};
-  const nlohmann::json r = matches::run_match(m, options)["push_recovery"];
+  const nlohmann::json r = run_pushes({"push_recovery.observe_s=3", "push_recovery.pause_s=3"},
+                                      {{5.0, 1.3, "front"}, {3.0, 0.3, "back"}}, "push_restart");
   ASSERT_EQ(r["pushes"].size(), 2u);
   EXPECT_FALSE(r["pushes"][0]["absorbed"].get<bool>());
   EXPECT_TRUE(r["pushes"][1]["absorbed"].get<bool>());

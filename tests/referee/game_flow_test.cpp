@@ -129,8 +129,11 @@ TEST(referee_game_flow, RemovalPenaltyTimerAndReentry) {
   ScriptedGame g(no_stuck());
   g.to_live_ball(2.0, 1.0);  // ball on the +y side: robots re-enter on the -y touch line
   g.truth.robots[1].other_part_on_ground = true;
+  EXPECT_TRUE(g.referee.in_play(1));
   ASSERT_TRUE(g.run_until([&] { return g.record(1).penalty != Penalty::kNone; }, 25.0));
   EXPECT_EQ(commands_of<RemoveRobot>(g.last).size(), 1u);
+  EXPECT_FALSE(g.referee.in_play(1));
+  EXPECT_TRUE(g.referee.in_play(0));
   GameControlData d = g.referee.game_control_data();
   EXPECT_EQ(d.teams[0].players[1].penalty, Penalty::kPickupOrIncapable);
   EXPECT_EQ(d.teams[0].players[1].secs_till_unpenalised, 30);
@@ -142,6 +145,7 @@ TEST(referee_game_flow, RemovalPenaltyTimerAndReentry) {
   EXPECT_EQ(g.record(1).penalty, Penalty::kPickupOrIncapable);
   g.tick();  // 30 s
   EXPECT_EQ(g.record(1).penalty, Penalty::kNone);
+  EXPECT_TRUE(g.referee.in_play(1));
   const auto placed = commands_of<PlaceRobot>(g.last);
   ASSERT_EQ(placed.size(), 1u);
   EXPECT_EQ(placed[0].robot_index, 1);
