@@ -21,6 +21,7 @@
 #include <cstdlib>
 #include <algorithm>
 #include <deque>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <unistd.h>
@@ -296,6 +297,19 @@ nlohmann::json run_match(const MatchConfig& match, const RunOptions& options) {
         {"true_ball_y_m", gt.ball.position_m.y()},
         {"true_ball_vx_mps", gt.ball.velocity_mps.x()},
         {"true_ball_vy_mps", gt.ball.velocity_mps.y()}};
+    // the nearest other robot in this robot's heading frame: what its obstacle model should see
+    double nearest_m = std::numeric_limits<double>::infinity();
+    Eigen::Vector2d nearest_robot_m(std::nan(""), std::nan(""));
+    const double heading = world::heading_rad(g.X_FieldTrunk);
+    for (int other = 0; other < world.num_robots(); ++other) {
+      if (other == r) continue;
+      const Eigen::Vector2d d = (gt.robots[other].X_FieldTrunk.translation() - g.X_FieldTrunk.translation()).head<2>();
+      if (d.norm() >= nearest_m) continue;
+      nearest_m = d.norm();
+      nearest_robot_m = Eigen::Rotation2Dd(-heading) * d;
+    }
+    signals.emplace_back("true_nearest_robot_x_m", nearest_robot_m.x());
+    signals.emplace_back("true_nearest_robot_y_m", nearest_robot_m.y());
     const auto& model = world.robot_model(r);
     for (const char* sole : {"l_sole", "r_sole"}) {
       const auto& frame = model.frames()[model.frame_index(sole)];

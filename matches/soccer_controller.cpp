@@ -109,6 +109,10 @@ std::optional<Eigen::Vector3d> SoccerController::commanded_velocity() const {
 void SoccerController::telemetry(std::vector<std::pair<std::string, double>>* s) const {
   const agent::RobotPose& pose = output_.pose;
   const agent::BallModel& ball = output_.ball;
+  // the nearest obstacle the behaviour avoids (robot frame), NaN when there is none
+  Eigen::Vector2d obstacle_m(std::nan(""), std::nan(""));
+  for (const auto& o : output_.obstacles.obstacles)
+    if (std::isnan(obstacle_m.x()) || o.position_robot_m.norm() < obstacle_m.norm()) obstacle_m = o.position_robot_m;
   s->insert(s->end(), {{"est_x_m", pose.X_FieldRobot.x()},
                        {"est_y_m", pose.X_FieldRobot.y()},
                        {"est_theta_rad", pose.X_FieldRobot.rotation_rad},
@@ -116,6 +120,9 @@ void SoccerController::telemetry(std::vector<std::pair<std::string, double>>* s)
                        {"ball_valid", ball.valid ? 1.0 : 0.0},
                        {"ball_x_m", ball.position_robot_m.x()},
                        {"ball_y_m", ball.position_robot_m.y()},
+                       {"obstacles", static_cast<double>(output_.obstacles.obstacles.size())},
+                       {"nearest_obstacle_x_m", obstacle_m.x()},
+                       {"nearest_obstacle_y_m", obstacle_m.y()},
                        {"command_x", request_.gait.velocity.x()},
                        {"command_y", request_.gait.velocity.y()},
                        {"command_turn", request_.gait.velocity.z()},

@@ -117,11 +117,15 @@ void ForceFieldBehaviour::walk_to_pose(const BehaviourInput& in, const Eigen::Ve
   const Eigen::Vector2d to_target = target_m - X.translation_m;
   out->target_field_m = target_m;
   out->activity = BehaviourOutput::Activity::position;
-  if (to_target.norm() < params_.position_tolerance_m &&
-      std::abs(wrap_angle(heading_rad - X.rotation_rad)) < params_.heading_tolerance_rad) {
+  const double heading_error = std::abs(wrap_angle(heading_rad - X.rotation_rad));
+  if (positioned_at_m_ && (*positioned_at_m_ - target_m).norm() > params_.position_tolerance_m) positioned_at_m_.reset();
+  const double tolerance = positioned_at_m_ ? params_.reposition_factor : 1.0;
+  if (to_target.norm() < tolerance * params_.position_tolerance_m && heading_error < tolerance * params_.heading_tolerance_rad) {
+    positioned_at_m_ = target_m;
     out->gait = GaitCommand{};
     return;
   }
+  positioned_at_m_.reset();
   ForceFieldState s;
   s.X_FieldRobot = X;
   s.goal_m = target_m;
@@ -307,6 +311,7 @@ void ForceFieldBehaviour::update(const BehaviourInput& in, BehaviourOutput* out)
   if (last_state_ == GameInfo::State::set && game.state == GameInfo::State::playing)
     kick_off_kick_pending_ = game.our_kick_off && !game.dropped_ball;
   if (game.state != GameInfo::State::playing) kick_off_kick_pending_ = false;
+  if (game.state != GameInfo::State::ready) positioned_at_m_.reset();
   last_state_ = game.state;
 
   out->gait = GaitCommand{};

@@ -25,6 +25,7 @@
 #include "agent/behaviour/behaviour.h"
 
 #include <limits>
+#include <optional>
 #include <vector>
 
 namespace agent {
@@ -99,6 +100,9 @@ struct BehaviourParams {
   double rule_repulsion_gain_mps = 1.0;
   double position_tolerance_m = 0.15;   ///< READY: stop within this distance ...
   double heading_tolerance_rad = 0.2;   ///< ... and heading error
+  /// ... and once stopped, walk again only beyond this many times the tolerances: the estimate's
+  /// jitter otherwise starts and stops the gait (a sideways start from a stop tips it over).
+  double reposition_factor = 2.0;
   // searching and the head
   double search_turn_radps = 0.4;
   double head_scan_amplitude_rad = 1.2;
@@ -154,6 +158,7 @@ struct BehaviourParams {
     v("rule_repulsion_gain_mps", rule_repulsion_gain_mps, config::Range{0.0, 10.0});
     v("position_tolerance_m", position_tolerance_m, config::Range{0.01, 2.0});
     v("heading_tolerance_rad", heading_tolerance_rad, config::Range{0.01, 3.2});
+    v("reposition_factor", reposition_factor, config::Range{1.0, 10.0});
     v("search_turn_radps", search_turn_radps, config::Range{0.0, 5.0});
     v("head_scan_amplitude_rad", head_scan_amplitude_rad, config::Range{0.0, 3.2});
     v("head_scan_period_s", head_scan_period_s, config::Range{0.1, 60.0});
@@ -211,6 +216,8 @@ class ForceFieldBehaviour : public Behaviour {
   /// PLAYING after our kick-off, until our first kick.
   bool kick_off_kick_pending_ = false;
   GameInfo::State last_state_ = GameInfo::State::initial;
+  /// READY: the target the robot stopped at (within the tolerances), until it walks again.
+  std::optional<Eigen::Vector2d> positioned_at_m_;
 };
 
 }  // namespace agent

@@ -44,17 +44,39 @@ std::vector<Pose2> FieldLocalization::penalty_reentry_poses() const {
   std::vector<Pose2> poses;
   const double hw = field_.half_width_m();
   const double x_mark = field_.penalty_mark_m(-1).x();
-  for (double dx : {-1.0, 0.0, 1.0}) {
+  for (double dx : {0.0, -1.0, 1.0}) {
     poses.emplace_back(x_mark + dx, hw, -0.5 * kPi);
     poses.emplace_back(x_mark + dx, -hw, 0.5 * kPi);
   }
   return poses;
 }
 
-void FieldLocalization::reset_to(std::span<const Pose2> poses, double spread_m, double spread_rad) {
-  const double w = 1.0 / static_cast<double>(particles_.size());
-  for (std::size_t i = 0; i < particles_.size(); ++i) {
-    const Pose2& p = poses[i % poses.size()];
+std::vector<double> FieldLocalization::penalty_reentry_shares(std::optional<Eigen::Vector2d> ball_field_m) const {
+  // the referee puts the robot on the touch line away from the ball
+  double left_share = 0.5;
+  if (ball_field_m) left_share = ball_field_m->y() >= 0.0 ? 1.0 - params_.reentry_away_from_ball_share : params_.reentry_away_from_ball_share;
+  std::vector<double> shares;
+  for (const double spot_share : {params_.reentry_mark_share, 0.5 * (1.0 - params_.reentry_mark_share),
+                                  0.5 * (1.0 - params_.reentry_mark_share)}) {
+    shares.push_back(spot_share * left_share);
+    shares.push_back(spot_share * (1.0 - left_share));
+  }
+  return shares;
+}
+
+void FieldLocalization::reset_to(std::span<const Pose2> poses, double spread_m, double spread_rad, std::span<const double> shares) {
+  const std::size_t n = particles_.size();
+  const double w = 1.0 / static_cast<double>(n);
+  double total_share = 0.0;
+  for (double share : shares) total_share += share;
+  std::size_t hypothesis = 0;
+  double cumulative = shares.empty() ? 0.0 : shares[0] / total_share;
+  for (std::size_t i = 0; i < n; ++i) {
+    // particle i takes the hypothesis whose share interval holds (i + 0.5) / n
+    if (!shares.empty())
+      while ((static_cast<double>(i) + 0.5) * w > cumulative && hypothesis + 1 < poses.size())
+        cumulative += shares[++hypothesis] / total_share;
+    const Pose2& p = shares.empty() ? poses[i % poses.size()] : poses[hypothesis];
     const double x = p.x() + random_.normal(0.0, spread_m);
     const double y = p.y() + random_.normal(0.0, spread_m);
     particles_[i] = {Pose2(x, y, wrap_angle(p.rotation_rad + random_.normal(0.0, spread_rad))), w};
@@ -81,9 +103,10 @@ void FieldLocalization::reset_to_initial_placement() {
   pose_.symmetry_anchored = true;
 }
 
-void FieldLocalization::reset_to_penalty_reentry() {
+void FieldLocalization::reset_to_penalty_reentry(std::optional<Eigen::Vector2d> ball_field_m) {
   const auto poses = penalty_reentry_poses();
-  reset_to(poses, params_.placement_spread_m, params_.placement_spread_rad);
+  const auto shares = penalty_reentry_shares(ball_field_m);
+  reset_to(poses, params_.placement_spread_m, params_.placement_spread_rad, shares);
   pose_.symmetry_anchored = true;
 }
 
@@ -96,9 +119,10 @@ void FieldLocalization::spread_after_fall() {
   estimate(pose_.stamp_us);
 }
 
-double FieldLocalization::pose_distance(const Pose2& a, const Pose2& b) const {
-  return (a.translation_m - b.translation_m).norm() +
-         params_.jump_m / params_.jump_rad * std::abs(wrap_angle(a.rotation_rad - b.rotation_rad));
+double FieldLocalization::end_distance(const Pose2& a, const Pose2& b) const {
+  // the mirror image through the centre mark flips both x and the heading's x component; the
+  // two touch lines' re-entry spots (which face opposite ways in the same half) differ in neither
+  return std::abs(a.x() - b.x()) + params_.jump_m * std::abs(std::cos(a.rotation_rad) - std::cos(b.rotation_rad));
 }
 
 Pose2 FieldLocalization::random_field_pose(bool own_half) {
@@ -310,7 +334,7 @@ void FieldLocalization::resample(const VisionPercepts& percepts, std::size_t n_i
     if (own_half_ && p.x() > params_.own_half_margin_m) p = random_field_pose(true);
     // an anchored robot knows the field's ends: of a fresh pose and its mirror image (which fits
     // the percepts as well), it takes the one nearer its estimate
-    if (pose_.symmetry_anchored && pose_distance(p.mirrored(), pose_.X_FieldRobot) < pose_distance(p, pose_.X_FieldRobot))
+    if (pose_.symmetry_anchored && end_distance(p.mirrored(), pose_.X_FieldRobot) < end_distance(p, pose_.X_FieldRobot))
       p = p.mirrored();
     scratch_.push_back({p, w});
   }
@@ -383,7 +407,7 @@ void FieldLocalization::estimate(robots::TimeUs stamp_us) {
   // field's ends open again
   if (pose_.valid && ((centre.translation_m - pose_.X_FieldRobot.translation_m).norm() > params_.jump_m ||
                       std::abs(wrap_angle(centre.rotation_rad - pose_.X_FieldRobot.rotation_rad)) > params_.jump_rad) &&
-      pose_distance(centre, pose_.X_FieldRobot.mirrored()) < pose_distance(centre, pose_.X_FieldRobot))
+      end_distance(centre, pose_.X_FieldRobot.mirrored()) < end_distance(centre, pose_.X_FieldRobot))
     pose_.symmetry_anchored = false;
   pose_.valid = true;
   pose_.stamp_us = stamp_us;

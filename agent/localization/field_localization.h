@@ -82,8 +82,8 @@ struct FieldLocalizationParams {
   double team_ball_sigma_m = 0.8;
   double team_ball_outlier_share = 0.2;
   double team_ball_weight = 1.0;
-  /// Symmetry anchor: an estimate that moves more than this between two updates has jumped (the
-  /// ratio also weighs heading against position in pose distances).
+  /// Symmetry anchor: an estimate that moves more than these between two updates has jumped
+  /// (jump_m also weighs the heading in end_distance).
   double jump_m = 1.0;
   double jump_rad = 1.0;
   /// Mirror correction: frames in a row in which the own ball, mirrored through the centre
@@ -107,6 +107,10 @@ struct FieldLocalizationParams {
   /// Spread of the placement hypotheses (initial placement, penalty re-entry).
   double placement_spread_m = 0.3;
   double placement_spread_rad = 0.2;
+  /// Re-entry: the share of the particles on the penalty mark's height (the rest 1 m either
+  /// side), and on the touch line away from the ball when the robot knows the ball.
+  double reentry_mark_share = 0.6;
+  double reentry_away_from_ball_share = 0.8;
   /// Particles within these distances of the strongest mode form the estimate.
   double cluster_radius_m = 0.7;
   double cluster_radius_rad = 0.7;
@@ -156,6 +160,8 @@ struct FieldLocalizationParams {
     v("fall_spread_rad", fall_spread_rad, config::Range{0.0, 3.2});
     v("placement_spread_m", placement_spread_m, config::Range{0.0, 5.0});
     v("placement_spread_rad", placement_spread_rad, config::Range{0.0, 3.2});
+    v("reentry_mark_share", reentry_mark_share, config::Range{0.0, 1.0});
+    v("reentry_away_from_ball_share", reentry_away_from_ball_share, config::Range{0.0, 1.0});
     v("cluster_radius_m", cluster_radius_m, config::Range{0.05, 10.0});
     v("cluster_radius_rad", cluster_radius_rad, config::Range{0.05, 3.2});
     v("confidence_half_sigma_m", confidence_half_sigma_m, config::Range{0.01, 10.0});
@@ -182,14 +188,17 @@ class FieldLocalization {
  public:
   FieldLocalization(const robots::FieldSpec& field, const FieldLocalizationParams& params, robots::Random random);
 
-  /// Spreads the particles over the given poses (each equally likely) with the given spread.
-  void reset_to(std::span<const Pose2> poses, double spread_m, double spread_rad);
+  /// Spreads the particles over the given poses with the given spread: each pose gets its share
+  /// of the particles (`shares`, summing to 1; empty: equal shares).
+  void reset_to(std::span<const Pose2> poses, double spread_m, double spread_rad, std::span<const double> shares = {});
   /// Spreads the particles uniformly over the field (both halves, any heading).
   void reset_uniform();
   /// The initial placement: on the own half's touch lines, facing into the field.
   void reset_to_initial_placement();
-  /// The removal penalty's re-entry: the own half's touch lines at the penalty mark's height.
-  void reset_to_penalty_reentry();
+  /// The removal penalty's re-entry: the own half's touch lines at the penalty mark's height
+  /// (most particles there, fewer 1 m either side, where the referee puts a robot when the spot
+  /// is taken); on the touch line away from the ball when the robot knows where it is.
+  void reset_to_penalty_reentry(std::optional<Eigen::Vector2d> ball_field_m = std::nullopt);
   /// After a fall: widens the spread, most of all in the heading.
   void spread_after_fall();
 
@@ -205,14 +214,17 @@ class FieldLocalization {
   /// The initial placement and re-entry hypotheses (robot standing on the touch line).
   std::vector<Pose2> initial_placement_poses() const;
   std::vector<Pose2> penalty_reentry_poses() const;
+  /// The shares of penalty_reentry_poses() in the re-entry reset.
+  std::vector<double> penalty_reentry_shares(std::optional<Eigen::Vector2d> ball_field_m) const;
 
  private:
   double log_likelihood(const Pose2& X_FieldRobot, const VisionPercepts& percepts, std::span<const Eigen::Vector2d> line_points,
                         const LocalizationContext& context, int* observations) const;
   void resample(const VisionPercepts& percepts, std::size_t n_inject);
   Pose2 random_field_pose(bool own_half);
-  /// Position distance plus heading difference scaled by jump_m / jump_rad.
-  double pose_distance(const Pose2& a, const Pose2& b) const;
+  /// How far apart two poses are in what tells the field's ends apart: the position along the
+  /// field plus jump_m times the difference of the headings' x components.
+  double end_distance(const Pose2& a, const Pose2& b) const;
   /// A pose drawn from the goalposts of the frame (sensor resetting), or uniformly without posts.
   Pose2 sensor_reset_pose(const VisionPercepts& percepts, std::span<const Pose2> pair_hypotheses);
   std::vector<Pose2> goalpost_pair_hypotheses(const VisionPercepts& percepts) const;

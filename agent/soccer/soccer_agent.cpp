@@ -35,26 +35,38 @@ bool rules_keep_in_own_half(const GameInfo& game) {
          (game.state == GameInfo::State::initial || game.state == GameInfo::State::set || game.penalised);
 }
 
-LocalizationContext SoccerAgent::localization_context(const GameInfo& game) const {
-  LocalizationContext c;
-  c.own_half = rules_keep_in_own_half(game);
-  if (game.state != GameInfo::State::playing) return c;
-  // the freshest confident teammate ball tells the field's ends apart; one from a teammate that
-  // knows the ends (anchored) first: an unanchored one may be the mirrored robot
+void SoccerAgent::teammate_ball(LocalizationContext* c) const {
+  // the freshest confident teammate ball; one from a teammate that knows the field's ends
+  // (anchored) first: an unanchored one may be the mirrored robot
   double best_age_s = params_.teammate_ball_max_age_s;
   for (const auto& t : team_.teammates) {
     const TeamMessage& m = t.message;
     if (!m.ball_valid || !m.pose_valid || m.penalised || m.fallen || m.ball_confidence < params_.teammate_ball_min_confidence ||
         m.pose_confidence < params_.teammate_ball_min_confidence || m.ball_age_s > params_.teammate_ball_max_age_s)
       continue;
-    if (c.teammate_ball_anchored && !m.pose_anchored) continue;
-    if (m.ball_age_s <= best_age_s || (m.pose_anchored && !c.teammate_ball_anchored)) {
+    if (c->teammate_ball_anchored && !m.pose_anchored) continue;
+    if (m.ball_age_s <= best_age_s || (m.pose_anchored && !c->teammate_ball_anchored)) {
       best_age_s = m.ball_age_s;
-      c.teammate_ball_m = m.ball_m;
-      c.teammate_ball_anchored = m.pose_anchored;
+      c->teammate_ball_m = m.ball_m;
+      c->teammate_ball_anchored = m.pose_anchored;
     }
   }
+}
+
+LocalizationContext SoccerAgent::localization_context(const GameInfo& game) const {
+  LocalizationContext c;
+  c.own_half = rules_keep_in_own_half(game);
+  // in play, the teammate ball tells the field's ends apart
+  if (game.state == GameInfo::State::playing) teammate_ball(&c);
   return c;
+}
+
+std::optional<Eigen::Vector2d> SoccerAgent::reentry_ball_m() const {
+  LocalizationContext c;
+  teammate_ball(&c);
+  if (c.teammate_ball_m) return c.teammate_ball_m;
+  if (ball_.valid && pose_.symmetry_anchored) return ball_.position_field_m;
+  return std::nullopt;
 }
 
 TeamMessage SoccerAgent::team_message(robots::TimeUs now_us, bool fallen) const {
@@ -97,7 +109,8 @@ void SoccerAgent::tick(const SoccerAgentInput& in, SoccerAgentOutput* out) {
     localization_.reset_to_initial_placement();
   if (game_.from_game_controller) last_state_ = game_.state;
   if (game_.penalised != was_penalised_) {
-    localization_.reset_to_penalty_reentry();
+    // the referee puts the robot back on the touch line away from the ball
+    localization_.reset_to_penalty_reentry(reentry_ball_m());
     ball_filter_.reset();
     obstacle_tracker_.reset();
     was_penalised_ = game_.penalised;

@@ -137,7 +137,12 @@ class SoccerAgent {
   const SoccerAgentParams& params() const { return params_; }
 
  private:
+  /// The best teammate ball for the localization context (unset when none qualifies).
+  void teammate_ball(LocalizationContext* context) const;
   LocalizationContext localization_context(const GameInfo& game) const;
+  /// Where the ball is for the re-entry hypotheses: a teammate's, else the own ball if the
+  /// robot knows the field's ends.
+  std::optional<Eigen::Vector2d> reentry_ball_m() const;
   TeamMessage team_message(robots::TimeUs now_us, bool fallen) const;
 
   SoccerAgentParams params_;

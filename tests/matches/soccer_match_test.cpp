@@ -6,10 +6,13 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -132,10 +135,27 @@ TEST(SoccerMatch, TelemetryOfASoccerPlayerHasItsMotionSignalsToo) {
   std::ifstream csv(out / "telemetry.csv");
   std::string header;
   ASSERT_TRUE(std::getline(csv, header));
-  for (const char* column : {"est_x_m", "command_x", "activity", "est_pitch_rad", "plan_step_x_m", "motion_activity"})
+  for (const char* column : {"est_x_m", "command_x", "activity", "est_pitch_rad", "plan_step_x_m", "motion_activity",
+                             "true_nearest_robot_x_m", "true_nearest_robot_y_m", "nearest_obstacle_x_m", "obstacles"})
     EXPECT_NE(("," + header + ",").find(std::string(",") + column + ","), std::string::npos) << column << " in " << header;
+  std::vector<std::string> names;
+  std::stringstream header_stream(header);
+  for (std::string name; std::getline(header_stream, name, ',');) names.push_back(name);
+  const auto column_of = [&](const std::string& name) {
+    return static_cast<std::size_t>(std::find(names.begin(), names.end(), name) - names.begin());
+  };
   int rows = 0;
-  for (std::string line; std::getline(csv, line);) ++rows;
+  for (std::string line; std::getline(csv, line);) {
+    std::vector<double> values;
+    std::stringstream line_stream(line);
+    for (std::string value; std::getline(line_stream, value, ',');) values.push_back(std::stod(value));
+    ASSERT_EQ(values.size(), names.size());
+    // the robots stand apart on the touch lines: the nearest is a real robot, not the robot itself
+    const double nearest_m = std::hypot(values[column_of("true_nearest_robot_x_m")], values[column_of("true_nearest_robot_y_m")]);
+    EXPECT_GT(nearest_m, 0.5);
+    EXPECT_LT(nearest_m, 15.0);
+    ++rows;
+  }
   EXPECT_GE(rows, 40) << "a row per control tick";
 }
 

@@ -248,6 +248,33 @@ TEST(ForceFieldBehaviour, ReadyPositionsAreLegalAndReached) {
   }
 }
 
+// Once on its READY spot the robot stays put while its estimate jitters about it, and walks
+// again only when it is clearly off (pushed, or the estimate corrected).
+TEST(ForceFieldBehaviour, AReadyRobotOnItsSpotDoesNotStartForEveryJitter) {
+  const robots::FieldSpec field;
+  const BehaviourParams params;
+  const Eigen::Vector2d spot = params.ready.for_role(Role::striker, true);
+  ForceFieldBehaviour behaviour(field, params);
+  PointMassWorld w = world_at(Pose2(spot.x() - 1.0, spot.y() + 0.5, 0.3), {0.0, 0.0});
+  w.game.state = GameInfo::State::ready;
+  w.game.our_kick_off = true;
+  for (int tick = 0; tick < 2000 && !(tick > 10 && !w.last.gait.walk); ++tick) w.step(behaviour);
+  ASSERT_FALSE(w.last.gait.walk) << "reached its spot";
+  // a 0.2 m, 0.25 rad jitter: past the arrival tolerances, within the re-positioning ones
+  w.X_FieldRobot = Pose2(spot.x(), spot.y() + 0.2, 0.25);
+  for (int tick = 0; tick < 50; ++tick) {
+    w.step(behaviour);
+    w.X_FieldRobot = Pose2(spot.x(), spot.y() + 0.2, 0.25);
+    ASSERT_FALSE(w.last.gait.walk) << "tick " << tick;
+  }
+  w.X_FieldRobot = Pose2(spot.x(), spot.y() + 0.5, 0.0);
+  w.step(behaviour);
+  EXPECT_TRUE(w.last.gait.walk) << "0.5 m off";
+  for (int tick = 0; tick < 2000; ++tick) w.step(behaviour);
+  EXPECT_LT((w.X_FieldRobot.translation_m - spot).norm(), params.position_tolerance_m + 0.02);
+  EXPECT_FALSE(w.last.gait.walk);
+}
+
 TEST(ForceFieldBehaviour, StandsWhenTheRulesSaySo) {
   const robots::FieldSpec field;
   auto walk_in = [&](auto&& setup) {

@@ -220,6 +220,60 @@ TEST(FieldLocalization, ReentersAfterAPenaltyAtTheTouchLine) {
   EXPECT_LT(heading_error(loc, truth), 0.05);
 }
 
+// The referee puts a robot back at the penalty mark's height unless that spot is taken, on the
+// touch line away from the ball.
+TEST(FieldLocalization, ReentryHypothesesFavourTheMarksHeightAwayFromTheBall) {
+  const robots::FieldSpec field;
+  const double x_mark = field.penalty_mark_m(-1).x();
+  FieldLocalization loc(field, {}, robots::Random(5, "localization"));
+  auto share = [&](double x, double y) {
+    double n = 0.0;
+    for (const auto& p : loc.particles())
+      if ((p.X_FieldRobot.translation_m - Eigen::Vector2d(x, y)).norm() < 0.5) n += 1.0;
+    return n / static_cast<double>(loc.particles().size());
+  };
+  const double hw = field.half_width_m();
+  loc.reset_to_penalty_reentry();
+  // with the 0.3 m spread, three quarters of a hypothesis' particles lie within 0.5 m of it
+  EXPECT_GT(share(x_mark, hw), 0.18);
+  EXPECT_GT(share(x_mark, -hw), 0.18);
+  EXPECT_LT(share(x_mark - 1.0, hw), 0.12);
+  EXPECT_GT(share(x_mark - 1.0, hw), 0.04);
+  loc.reset_to_penalty_reentry(Eigen::Vector2d(-2.0, 1.5));
+  EXPECT_GT(share(x_mark, -hw), 0.3);
+  EXPECT_LT(share(x_mark, hw), 0.12);
+  EXPECT_NEAR(loc.pose().X_FieldRobot.y(), -hw, 0.3);
+  EXPECT_NEAR(loc.pose().X_FieldRobot.x(), x_mark, 0.3);
+}
+
+// Back in play after a penalty (no own-half prior any more), the robot stands on one of the
+// re-entry spots on either touch line; the hypotheses on the other touch line face the other way
+// but lie in the same half, so settling on the right one must not count as a jump to the far end.
+TEST(FieldLocalization, ReentryOnEitherTouchLineKeepsTheOwnEnd) {
+  const robots::FieldSpec field;
+  const double x_mark = field.penalty_mark_m(-1).x();
+  int failures = 0;
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+    for (double side : {-1.0, 1.0}) {
+      robots::Random percept_random(seed, "percepts");
+      FieldLocalization loc(field, {}, robots::Random(seed, "localization"));
+      loc.reset_to_penalty_reentry();
+      const Pose2 entry(x_mark, side * field.half_width_m(), -side * 0.5 * std::numbers::pi);
+      robots::TimeUs t = 0;
+      observe_standing(&loc, entry, 30, {}, percept_random, &t);
+      // it turns towards the field's centre and looks around
+      const Pose2 turned = entry * Pose2(0.0, 0.0, side * 0.6);
+      observe_standing(&loc, turned, 120, {}, percept_random, &t);
+      const bool ok = position_error(loc, turned) < 0.3 && heading_error(loc, turned) < 0.1 && loc.pose().symmetry_anchored;
+      if (!ok) ++failures;
+      EXPECT_TRUE(ok) << "seed " << seed << " side " << side << ": " << loc.pose().X_FieldRobot.x() << ", "
+                      << loc.pose().X_FieldRobot.y() << ", " << loc.pose().X_FieldRobot.rotation_rad << " anchored "
+                      << loc.pose().symmetry_anchored;
+    }
+  }
+  EXPECT_EQ(failures, 0);
+}
+
 TEST(FieldLocalization, GoalpostsAndPenaltyMarksAloneLocalize) {
   const robots::FieldSpec field;
   robots::Random percept_random(10, "percepts");
