@@ -204,6 +204,9 @@ void FieldLocalization::update(const VisionPercepts& percepts, const Localizatio
   }
 
   const double log_outside = std::log(std::max(params_.own_half_outside_factor, 1e-12));
+  const double log_off_turf = std::log(std::max(params_.off_turf_factor, 1e-12));
+  const double turf_x_m = field_.half_length_m() + field_.border_strip_width_m + params_.off_turf_margin_m;
+  const double turf_y_m = field_.half_width_m() + field_.border_strip_width_m + params_.off_turf_margin_m;
   std::vector<double> log_w(particles_.size());
   double fit = 0.0;
   int observations = 0;
@@ -214,6 +217,7 @@ void FieldLocalization::update(const VisionPercepts& percepts, const Localizatio
     fit += p.weight * std::exp(ll / std::max(1, observations));
     log_w[i] = std::log(std::max(p.weight, 1e-300)) + ll;
     if (context.own_half && p.X_FieldRobot.x() > params_.own_half_margin_m) log_w[i] += log_outside;
+    if (std::abs(p.X_FieldRobot.x()) > turf_x_m || std::abs(p.X_FieldRobot.y()) > turf_y_m) log_w[i] += log_off_turf;
     max_log_w = std::max(max_log_w, log_w[i]);
   }
   double total = 0.0;

@@ -78,6 +78,11 @@ struct FieldLocalizationParams {
   /// Own-half prior: particles beyond x = margin are multiplied by this factor per frame.
   double own_half_margin_m = 0.3;
   double own_half_outside_factor = 0.05;
+  /// Turf prior: a robot in play stands on the turf (the referee removes one that leaves it);
+  /// particles more than off_turf_margin_m beyond the border strip are multiplied by this
+  /// factor per frame.
+  double off_turf_margin_m = 0.3;
+  double off_turf_factor = 0.01;
   /// Teammate ball prior: the own ball percept put on the field against the teammate's ball.
   double team_ball_sigma_m = 0.8;
   double team_ball_outlier_share = 0.2;
@@ -142,6 +147,8 @@ struct FieldLocalizationParams {
     v("mark_weight", mark_weight, config::Range{0.0, 100.0});
     v("own_half_margin_m", own_half_margin_m, config::Range{-2.0, 5.0});
     v("own_half_outside_factor", own_half_outside_factor, config::Range{0.0, 1.0});
+    v("off_turf_margin_m", off_turf_margin_m, config::Range{0.0, 5.0});
+    v("off_turf_factor", off_turf_factor, config::Range{0.0, 1.0});
     v("team_ball_sigma_m", team_ball_sigma_m, config::Range{0.05, 10.0});
     v("team_ball_outlier_share", team_ball_outlier_share, config::Range{0.001, 0.999});
     v("team_ball_weight", team_ball_weight, config::Range{0.0, 100.0});

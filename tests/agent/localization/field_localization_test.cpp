@@ -274,6 +274,33 @@ TEST(FieldLocalization, ReentryOnEitherTouchLineKeepsTheOwnEnd) {
   EXPECT_EQ(failures, 0);
 }
 
+// A robot in play stands on the turf: with nothing in view that tells them apart, a hypothesis
+// beyond the border strip loses against one on the turf.
+TEST(FieldLocalization, HypothesesOffTheTurfLose) {
+  const robots::FieldSpec field;
+  const Pose2 truth(-2.0, field.half_width_m() - 0.5, -0.5 * std::numbers::pi);
+  const Pose2 off_turf(-2.0, field.half_width_m() + field.border_strip_width_m + 1.5, -0.5 * std::numbers::pi);
+  testing::SyntheticCamera blind;
+  blind.max_range_m = 0.0;
+  blind.max_goalpost_range_m = 0.0;
+  blind.see_marks = false;
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    robots::Random percept_random(seed, "percepts");
+    FieldLocalization loc(field, {}, robots::Random(seed, "localization"));
+    const Pose2 start[] = {off_turf, truth};
+    loc.reset_to(start, 0.05, 0.02);
+    robots::TimeUs t = 0;
+    for (int f = 0; f < 10; ++f) {
+      t += 30'000;
+      loc.predict(Pose2(), t);
+      const VisionPercepts v = synthetic_percepts(field, truth, t, percept_random, blind);
+      ASSERT_TRUE(v.line_points_m.empty() && v.goalposts.empty() && v.penalty_marks.empty());
+      loc.update(v, {});
+    }
+    EXPECT_LT(position_error(loc, truth), 0.3) << "seed " << seed;
+  }
+}
+
 TEST(FieldLocalization, GoalpostsAndPenaltyMarksAloneLocalize) {
   const robots::FieldSpec field;
   robots::Random percept_random(10, "percepts");
