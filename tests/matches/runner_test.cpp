@@ -3,6 +3,7 @@
 #include "robots/model/robot_model.h"
 
 #include "referee/protocol/game_control_data.h"
+#include "tests/support/scratch_dir.h"
 
 #include <arpa/inet.h>
 #include <gtest/gtest.h>
@@ -15,16 +16,11 @@
 #include <fstream>
 #include <sstream>
 
+using adultsim::test::ScratchDir;
+
 namespace {
 
 namespace fs = std::filesystem;
-
-fs::path temp_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("adultsim_matches_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
 
 const fs::path kStand = fs::path(ADULTSIM_DATA_DIR) / "matches/scenarios/stand.yaml";
 
@@ -56,7 +52,7 @@ Cli run_cli(const std::string& args) {
 }
 
 TEST(Runner, StandScenarioWritesAResultWithTheDocumentedSchema) {
-  const fs::path out = temp_dir("stand");
+  const ScratchDir out("stand");
   matches::Overrides o;
   o.duration_s = 3.0;
   const nlohmann::json r = run(kStand, o, out);
@@ -91,8 +87,8 @@ TEST(Runner, SameSeedGivesAByteIdenticalResult) {
     r.erase("time_profile_s");
     return r.dump(2);
   };
-  const std::string a = strip(run(kStand, o, temp_dir("det_a")));
-  const std::string b = strip(run(kStand, o, temp_dir("det_b")));
+  const std::string a = strip(run(kStand, o, ScratchDir("det_a")));
+  const std::string b = strip(run(kStand, o, ScratchDir("det_b")));
   EXPECT_EQ(a, b);
 }
 
@@ -106,8 +102,6 @@ TEST(Runner, SetOverridesTheFile) {
 
 class BadInput : public ::testing::Test {
  protected:
-  // ctest runs the cases in parallel: each gets its own folder
-  void SetUp() override { dir_ = temp_dir(std::string("bad_") + ::testing::UnitTest::GetInstance()->current_test_info()->name()); }
   fs::path write(const std::string& text) {
     const fs::path p = dir_ / "m.yaml";
     std::ofstream(p) << read_file(kStand) << text;
@@ -119,7 +113,7 @@ class BadInput : public ::testing::Test {
     for (const auto& m : mentions) EXPECT_NE(r.output.find(m), std::string::npos) << "'" << m << "' in: " << r.output;
     EXPECT_FALSE(fs::exists(dir_ / "out" / "result.json")) << "nothing is written";
   }
-  fs::path dir_;
+  const ScratchDir dir_;
 };
 
 TEST_F(BadInput, UnknownKey) { expect_rejected(write("durration_s: 5\n").string(), {"m.yaml:", "durration_s", "unknown key"}); }
@@ -145,7 +139,7 @@ TEST_F(BadInput, MissingFile) { expect_rejected((dir_ / "nope.yaml").string(), {
 TEST_F(BadInput, OneTeam) { expect_rejected(write("").string() + " --set teams[1].number=1", {"different numbers"}); }
 
 TEST(Cli, RunsTheStandScenario) {
-  const fs::path out = temp_dir("cli");
+  const ScratchDir out("cli");
   const Cli r = run_cli(kStand.string() + " --duration 1 --seed 3 --out " + out.string());
   EXPECT_EQ(r.exit_code, 0) << r.output;
   const auto result = nlohmann::json::parse(read_file(out / "result.json"));
@@ -166,7 +160,7 @@ std::vector<std::string> standing(std::vector<std::string> set) {
 }
 
 TEST(RefereedMatch, WritesTheGameRecordAndScore) {
-  const fs::path out = temp_dir("refereed");
+  const ScratchDir out("refereed");
   matches::Overrides o;
   o.duration_s = 25.0;  // INITIAL 2 s, READY 5 s, SET 5 s, then 10 s until the ball is in play
   o.set = standing({"referee.rules.ready_duration_s=5"});
@@ -189,7 +183,7 @@ TEST(RefereedMatch, WritesTheGameRecordAndScore) {
 }
 
 TEST(RefereedMatch, ZeroDurationWritesAnEmptyGame) {
-  const fs::path out = temp_dir("refereed_zero");
+  const ScratchDir out("refereed_zero");
   matches::Overrides o;
   o.duration_s = 0.0;
   o.set = standing({});
@@ -219,7 +213,7 @@ TEST(RefereedMatch, GcUdpSendsWellFormedPacketsAtTwoHertz) {
   o.duration_s = 5.0;
   o.gc_udp = true;
   o.set = standing({"referee.udp.destination_port=" + std::to_string(port), "referee.udp.listen_port=0"});
-  const nlohmann::json r = run(k2v2, o, temp_dir("udp"));
+  const nlohmann::json r = run(k2v2, o, ScratchDir("udp"));
   EXPECT_EQ(r["gc_udp"]["packets_sent"], 10);
   int received = 0, well_formed = 0;
   std::uint8_t buf[2048];
@@ -253,7 +247,8 @@ nlohmann::json run_pushes(const std::vector<std::string>& set, const std::vector
   const fs::path file = fs::path(ADULTSIM_DATA_DIR) / "matches/scenarios/push_recovery.yaml";
   matches::MatchConfig m = matches::load_match(file, o);
   m.push_recovery.pushes = pushes;
-  matches::RunOptions options{file, temp_dir(out_name), robots::RobotModel::default_robots_dir(), false, 1, {}};
+  const ScratchDir out(out_name);
+  matches::RunOptions options{file, out, robots::RobotModel::default_robots_dir(), false, 1, {}};
   return matches::run_match(m, options)["push_recovery"];
 }
 
@@ -298,7 +293,8 @@ TEST(PushRecovery, RetractionBeyondTheRulesIsRejected) {
   matches::Overrides o;
   o.set = {"push_recovery.pushes[0].retraction_m=1.4"};
   const auto m = matches::load_match(fs::path(ADULTSIM_DATA_DIR) / "matches/scenarios/push_recovery.yaml", o);
-  matches::RunOptions options{"p.yaml", temp_dir("push_bad"), robots::RobotModel::default_robots_dir(), false, 1, {}};
+  const ScratchDir out("push_bad");
+  matches::RunOptions options{"p.yaml", out, robots::RobotModel::default_robots_dir(), false, 1, {}};
   EXPECT_THROW(matches::run_match(m, options), config::Error);
 }
 
@@ -312,7 +308,7 @@ TEST(Getup, LaysTheRobotDownAndTimesEachTrial) {
   o.set = {"teams[0].players[0].controller=stand", "getup.trials_per_side=1", "getup.timeout_s=2",
            "getup.upright_hold_s=0.5"};
   const fs::path file = fs::path(ADULTSIM_DATA_DIR) / "matches/scenarios/getup.yaml";
-  const nlohmann::json r = run(file, o, temp_dir("getup"))["getup"];
+  const nlohmann::json r = run(file, o, ScratchDir("getup"))["getup"];
   ASSERT_EQ(r["getups"].size(), 2u);
   EXPECT_EQ(r["getups"][0]["side"], "front");
   EXPECT_EQ(r["getups"][1]["side"], "back");
@@ -324,7 +320,8 @@ TEST(Getup, UnknownSideIsRejected) {
   matches::Overrides o;
   o.set = {"getup.sides=[front, left]"};
   const auto m = matches::load_match(fs::path(ADULTSIM_DATA_DIR) / "matches/scenarios/getup.yaml", o);
-  matches::RunOptions options{"g.yaml", temp_dir("getup_bad"), robots::RobotModel::default_robots_dir(), false, 1, {}};
+  const ScratchDir out("getup_bad");
+  matches::RunOptions options{"g.yaml", out, robots::RobotModel::default_robots_dir(), false, 1, {}};
   EXPECT_THROW(matches::run_match(m, options), config::Error);
 }
 
@@ -336,7 +333,8 @@ TEST(KickTrials, ADirectionNoFootCanKickIsAnErrorNamingIt) {
   matches::Overrides o;
   o.set = {"kick_trials.kicks=[{direction_rad: 0.0}, {direction_rad: 2.5}]"};
   const auto m = matches::load_match(fs::path(ADULTSIM_DATA_DIR) / "matches/scenarios/kick.yaml", o);
-  matches::RunOptions options{"k.yaml", temp_dir("kick_direction"), robots::RobotModel::default_robots_dir(), false, 1, {}};
+  const ScratchDir out("kick_direction");
+  matches::RunOptions options{"k.yaml", out, robots::RobotModel::default_robots_dir(), false, 1, {}};
   try {
     matches::run_match(m, options);
     FAIL();
@@ -353,7 +351,8 @@ TEST(KickTrials, KickingWhileWalkingFastAndTurningDoesNotTipTheRobotOver) {
   o.set = {kicks + "]"};
   const auto m = matches::load_match(fs::path(ADULTSIM_DATA_DIR) / "matches/scenarios/kick_walking.yaml", o);
   ASSERT_GT(m.teams[0].players[0].script.steps[0].velocity.z(), 0.2);
-  matches::RunOptions options{"k.yaml", temp_dir("kick_walking"), robots::RobotModel::default_robots_dir(), false, 1, {}};
+  const ScratchDir out("kick_walking");
+  matches::RunOptions options{"k.yaml", out, robots::RobotModel::default_robots_dir(), false, 1, {}};
   const nlohmann::json r = matches::run_match(m, options)["kick_trials"];
   EXPECT_EQ(r["trials"], 10);
   EXPECT_GE(r["kicked"].get<int>(), 6);
@@ -365,7 +364,8 @@ TEST(KickTrials, NeedTheRobotSoftware) {
   matches::Overrides o;
   o.set = {"teams[0].players[0].controller=stand"};
   const auto m = matches::load_match(fs::path(ADULTSIM_DATA_DIR) / "matches/scenarios/kick.yaml", o);
-  matches::RunOptions options{"k.yaml", temp_dir("kick_bad"), robots::RobotModel::default_robots_dir(), false, 1, {}};
+  const ScratchDir out("kick_bad");
+  matches::RunOptions options{"k.yaml", out, robots::RobotModel::default_robots_dir(), false, 1, {}};
   try {
     matches::run_match(m, options);
     FAIL();

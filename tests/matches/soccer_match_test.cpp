@@ -2,9 +2,9 @@
 #include "matches/match_config.h"
 #include "matches/runner.h"
 #include "robots/model/robot_model.h"
+#include "tests/support/scratch_dir.h"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -14,22 +14,14 @@
 #include <string>
 #include <vector>
 
+using adultsim::test::ScratchDir;
+
 namespace {
 
 namespace fs = std::filesystem;
 
 const fs::path kOracle = fs::path(ADULTSIM_DATA_DIR) / "matches/2v2_oracle.yaml";
 const fs::path kVsBaseline = fs::path(ADULTSIM_DATA_DIR) / "matches/2v2_vs_baseline.yaml";
-
-// one folder per test case and process: ctest runs cases in parallel
-fs::path temp_dir(const std::string& name) {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path dir = fs::temp_directory_path() / ("adultsim_soccer_" + std::string(info->name()) + "_" + name + "_" +
-                                                    std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
 
 // a short game: 1 s INITIAL, 9 s READY (the robots walk in from the touch lines), 2 s SET, then play
 matches::Overrides short_game(double duration_s) {
@@ -54,8 +46,8 @@ nlohmann::json without_wall_time(nlohmann::json r) {
 }
 
 TEST(SoccerMatch, ShortOracleGameIsPlayedWalkedAndRepeatsBitForBit) {
-  const nlohmann::json a = run(kOracle, short_game(13.0), temp_dir("a"));
-  const nlohmann::json b = run(kOracle, short_game(13.0), temp_dir("b"));
+  const nlohmann::json a = run(kOracle, short_game(13.0), ScratchDir("a"));
+  const nlohmann::json b = run(kOracle, short_game(13.0), ScratchDir("b"));
   EXPECT_EQ(without_wall_time(a).dump(), without_wall_time(b).dump());
 
   ASSERT_EQ(a["robots"].size(), 4u);
@@ -82,7 +74,7 @@ TEST(SoccerMatch, TheSecondHalfStartsFromTheTouchLinesOfTheOtherHalf) {
   matches::Overrides o = short_game(14.5);
   o.set.insert(o.set.end(), {"referee.rules.ready_duration_s=6", "referee.rules.half_duration_s=10",
                              "referee.rules.half_time_break_s=2", "telemetry.enabled=true", "telemetry.robot=0"});
-  const fs::path out = temp_dir("halves");
+  const ScratchDir out("halves");
   const nlohmann::json r = run(kOracle, o, out);
   ASSERT_EQ(r["game"]["period"], "second_half");
   std::ifstream csv(out / "telemetry.csv");
@@ -101,7 +93,7 @@ TEST(SoccerMatch, TheSecondHalfStartsFromTheTouchLinesOfTheOtherHalf) {
 }
 
 TEST(SoccerMatch, BaselineTeamPlaysToo) {
-  const nlohmann::json r = run(kVsBaseline, short_game(12.0), temp_dir("baseline"));
+  const nlohmann::json r = run(kVsBaseline, short_game(12.0), ScratchDir("baseline"));
   ASSERT_EQ(r["robots"].size(), 4u);
   EXPECT_EQ(r["robots"][0]["behaviour"], "force_field");
   EXPECT_EQ(r["robots"][2]["behaviour"], "baseline");
@@ -127,7 +119,7 @@ TEST(SoccerMatch, BadPerceptionOrBehaviourFailsAtLoadNamingTheKey) {
 }
 
 TEST(SoccerMatch, TelemetryOfASoccerPlayerHasItsMotionSignalsToo) {
-  const fs::path out = temp_dir("telemetry");
+  const ScratchDir out("telemetry");
   matches::Overrides o;
   o.duration_s = 0.5;
   o.set = {"telemetry.enabled=true", "telemetry.robot=1"};
@@ -160,7 +152,7 @@ TEST(SoccerMatch, TelemetryOfASoccerPlayerHasItsMotionSignalsToo) {
 }
 
 TEST(SoccerMatch, EffectiveConfigurationIsAValidMatchFile) {
-  const fs::path out = temp_dir("config");
+  const ScratchDir out("config");
   matches::Overrides o;
   o.duration_s = 0.1;
   run(kVsBaseline, o, out);

@@ -9,13 +9,15 @@
 #include "referee/protocol/game_control_data.h"
 #include "robots/model/robot_model.h"
 #include "world/world.h"
+#include "tests/support/scratch_dir.h"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
+
+using adultsim::test::ScratchDir;
 
 namespace {
 
@@ -23,15 +25,6 @@ namespace fs = std::filesystem;
 
 const fs::path k2v2 = fs::path(ADULTSIM_DATA_DIR) / "matches/2v2.yaml";
 const fs::path kStand = fs::path(ADULTSIM_DATA_DIR) / "matches/scenarios/stand.yaml";
-
-fs::path temp_dir(const std::string& name) {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path dir = fs::temp_directory_path() / ("adultsim_vision_" + std::string(info->name()) + "_" + name + "_" +
-                                                    std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
 
 nlohmann::json run(const fs::path& file, const matches::Overrides& o, const fs::path& out, int threads,
                    const fs::path& video = {}) {
@@ -51,8 +44,8 @@ TEST(VisionMatch, ShortGameIsTheSameOnOneAndTwoThreadsAndSeesTheBall) {
   o.duration_s = 3.0;
   // the robots walk in from the touch lines after 1 s
   o.set = {"referee.rules.initial_duration_s=1"};
-  const nlohmann::json one = run(k2v2, o, temp_dir("one"), 1);
-  const nlohmann::json two = run(k2v2, o, temp_dir("two"), 2);
+  const nlohmann::json one = run(k2v2, o, ScratchDir("one"), 1);
+  const nlohmann::json two = run(k2v2, o, ScratchDir("two"), 2);
   EXPECT_EQ(without_wall_time(one).dump(2), without_wall_time(two).dump(2));
 
   ASSERT_EQ(one["robots"].size(), 4u);
@@ -126,7 +119,7 @@ TEST(VisionMatch, PerceptsPutTheBallWhereItIs) {
 TEST(VisionMatch, AMissingModelFailsAtStartUpNamingTheKey) {
   matches::Overrides o;
   o.set = {"teams[1].players[0].vision.network.model_file=no_such_model.onnx"};
-  const fs::path out = temp_dir("model");
+  const ScratchDir out("model");
   try {
     run(k2v2, o, out, 1);
     FAIL() << "expected a start-up error";
@@ -143,7 +136,7 @@ TEST(VisionMatch, NoOpenGlContextFailsAtStartUpNamingTheKey) {
   // a driver OSMesa cannot render with stands in for a machine without a usable one
   ::setenv("GALLIUM_DRIVER", "no_such_driver", 1);
   matches::Overrides o;
-  const fs::path out = temp_dir("gl");
+  const ScratchDir out("gl");
   std::string what;
   try {
     run(k2v2, o, out, 2);
@@ -160,7 +153,7 @@ TEST(VisionMatch, VideoOfTheOverviewCamera) {
   matches::Overrides o;
   o.duration_s = 1.0;
   o.set = {"video.width_px=320", "video.height_px=180"};
-  const fs::path out = temp_dir("video");
+  const ScratchDir out("video");
   run(kStand, o, out, 2, out / "match.mp4");
   ASSERT_TRUE(fs::exists(out / "match.mp4"));
   EXPECT_GT(fs::file_size(out / "match.mp4"), 1000u);
@@ -169,7 +162,7 @@ TEST(VisionMatch, VideoOfTheOverviewCamera) {
 TEST(VisionMatch, AVideoPathThatCannotBeWrittenFailsAtStartUp) {
   matches::Overrides o;
   o.duration_s = 1.0;
-  const fs::path out = temp_dir("bad_video");
+  const ScratchDir out("bad_video");
   try {
     run(kStand, o, out, 1, "/no/such/folder/match.mp4");
     FAIL() << "expected a start-up error";

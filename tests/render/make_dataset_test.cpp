@@ -1,5 +1,6 @@
 // Runs build/bin/make_dataset as a user would.
 #include "render/video_writer.h"
+#include "tests/support/scratch_dir.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -11,25 +12,21 @@
 #include <sstream>
 #include <unistd.h>
 
+using adultsim::test::ScratchDir;
+
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path temp_dir(const std::string& name) {
-  const auto dir = fs::temp_directory_path() / ("adultsim_dataset_" + name + "_" + std::to_string(getpid()));
-  fs::remove_all(dir);
-  return dir;
-}
-
 // runs the tool; returns its exit status and what it printed
 std::pair<int, std::string> run(const std::string& args) {
-  const fs::path log = temp_dir("log");
+  const ScratchDir log_dir("log");
+  const fs::path log = log_dir / "output.txt";
   const int status =
       std::system((std::string(MAKE_DATASET_BINARY) + " " + args + " > " + log.string() + " 2>&1").c_str());
   std::ifstream in(log);
   std::stringstream text;
   text << in.rdbuf();
-  fs::remove(log);
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, text.str()};
 }
 
@@ -46,7 +43,7 @@ std::map<std::string, std::string> contents(const fs::path& dir) {
 }
 
 TEST(MakeDataset, SameSeedGivesTheSameBytes) {
-  const fs::path a = temp_dir("a"), b = temp_dir("b"), c = temp_dir("c");
+  const ScratchDir a("a"), b("b"), c("c");
   const std::string common = " --images 3 --width 80 --height 60 --ball-designs 0,3-4";
   ASSERT_EQ(run("--seed 5 --out " + a.string() + common).first, 0);
   ASSERT_EQ(run("--seed 5 --out " + b.string() + common).first, 0);
@@ -78,22 +75,19 @@ TEST(MakeDataset, SameSeedGivesTheSameBytes) {
     ++n;
   }
   EXPECT_EQ(n, 3);
-  for (const auto& d : {a, b, c}) fs::remove_all(d);
 }
 
 TEST(MakeDataset, BadArgumentsAreNamed) {
-  const fs::path dir = temp_dir("bad");
+  const ScratchDir dir("bad");
   const auto [status, text] = run("--seed 1 --images 1 --out " + dir.string() + " --ball-designs 2,99");
   EXPECT_EQ(status, 2);
   EXPECT_NE(text.find("99"), std::string::npos) << text;
-  fs::create_directories(dir);
   std::ofstream(dir / "render.yaml") << "lighting:\n  exposur: 1.2\n";
   const auto [status2, text2] =
       run("--seed 1 --images 1 --out " + dir.string() + " --config " + (dir / "render.yaml").string());
   EXPECT_EQ(status2, 2);
   EXPECT_NE(text2.find("lighting.exposur"), std::string::npos) << text2;
   EXPECT_NE(text2.find("render.yaml"), std::string::npos) << text2;
-  fs::remove_all(dir);
 }
 
 }  // namespace

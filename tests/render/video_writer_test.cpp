@@ -1,21 +1,15 @@
 #include "render/video_writer.h"
+#include "tests/support/scratch_dir.h"
 
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
 #include <opencv2/videoio.hpp>
 
 #include <filesystem>
-#include <unistd.h>
+
+using adultsim::test::ScratchDir;
 
 namespace {
-
-std::filesystem::path temp_dir(const std::string& name) {
-  const auto dir =
-      std::filesystem::temp_directory_path() / ("adultsim_render_" + name + "_" + std::to_string(getpid()));
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
 
 robots::CameraImage flat_frame(int w, int h, std::uint8_t r, std::uint8_t g, std::uint8_t b) {
   robots::CameraImage image;
@@ -31,7 +25,7 @@ robots::CameraImage flat_frame(int w, int h, std::uint8_t r, std::uint8_t g, std
 }
 
 TEST(VideoWriter, WritesAnMp4ThatReadsBack) {
-  const auto dir = temp_dir("video");
+  const ScratchDir dir("video");
   const auto file = dir / "match.mp4";
   {
     render::VideoWriter video(file, 160, 120, 30.0);
@@ -65,7 +59,7 @@ TEST(VideoWriter, UnwritablePathIsAnError) {
 }
 
 TEST(ImageFiles, PngRoundTripIsExact) {
-  const auto dir = temp_dir("png");
+  const ScratchDir dir("png");
   robots::CameraImage image = flat_frame(7, 5, 1, 2, 3);
   image.rgb[3 * 12 + 1] = 250;
   render::write_png(dir / "a.png", image);

@@ -1,12 +1,15 @@
 #include "agent/motion/keyframe_player.h"
 
 #include "robots/model/robot_model.h"
+#include "tests/support/scratch_dir.h"
 
 #include <gtest/gtest.h>
 
 #include <fstream>
 
 namespace agent {
+using adultsim::test::ScratchDir;
+
 namespace {
 
 class KeyframePlayerTest : public ::testing::Test {
@@ -179,7 +182,8 @@ TEST_F(KeyframePlayerTest, ShippedMotionsLoadAndStayWithinTheJointLimits) {
 }
 
 TEST_F(KeyframePlayerTest, BadMotionFilesAreErrorsNamingTheKey) {
-  const auto file = std::filesystem::temp_directory_path() / "agent_keyframe_player_test_bad.yaml";
+  const ScratchDir dir;
+  const auto file = dir / "bad.yaml";
   {
     std::ofstream out(file);
     out << "name: bad\nkeyframes:\n  - duration_s: 0.5\n    joints: {l_ankle_pitch: 0.1}\n";
@@ -206,7 +210,6 @@ TEST_F(KeyframePlayerTest, BadMotionFilesAreErrorsNamingTheKey) {
     out << "name: bad\nkeyframes:\n  - duration_s: 0.5\n    wait: {timeout_s: 1.0, on_timeout: retry}\n";
   }
   EXPECT_THROW(load_motion(file, layout), config::Error);
-  std::filesystem::remove(file);
   // motions built in code are checked when they start
   KeyframePlayer player(layout);
   Motion unknown = two_keyframes("linear");

@@ -1,6 +1,7 @@
 #include "agent/vision/vision_network.h"
 
 #include "agent/vision/onnx_info.h"
+#include "tests/support/scratch_dir.h"
 
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
@@ -9,22 +10,13 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <unistd.h>
 #include <vector>
+
+using adultsim::test::ScratchDir;
 
 namespace {
 
 namespace fs = std::filesystem;
-
-// one folder per test case: ctest runs cases in parallel
-fs::path case_dir() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path dir = fs::temp_directory_path() /
-                       ("adultsim_vision_network_" + std::string(info->name()) + "_" + std::to_string(getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
 
 // a tiny protobuf writer, enough for an ONNX graph of one Relu
 std::string varint(std::uint64_t v) {
@@ -74,21 +66,24 @@ std::string load_error(const fs::path& file, agent::VisionNetworkParams params =
 }
 
 TEST(VisionNetwork, MissingFileIsNamed) {
-  const fs::path file = case_dir() / "no_such_model.onnx";
+  const ScratchDir dir;
+  const fs::path file = dir / "no_such_model.onnx";
   const std::string error = load_error(file);
   EXPECT_NE(error.find(file.string()), std::string::npos) << error;
   EXPECT_NE(error.find("no such file"), std::string::npos) << error;
 }
 
 TEST(VisionNetwork, FileThatIsNotOnnxIsNamed) {
-  const fs::path file = write(case_dir() / "garbage.onnx", "\xff\xff\xff\xff this is no protobuf");
+  const ScratchDir dir;
+  const fs::path file = write(dir / "garbage.onnx", "\xff\xff\xff\xff this is no protobuf");
   const std::string error = load_error(file);
   EXPECT_NE(error.find(file.string()), std::string::npos) << error;
   EXPECT_NE(error.find("not a well-formed ONNX model"), std::string::npos) << error;
 }
 
 TEST(VisionNetwork, WrongInputSizeIsNamed) {
-  const fs::path file = write(case_dir() / "wrong_input.onnx",
+  const ScratchDir dir;
+  const fs::path file = write(dir / "wrong_input.onnx",
                               relu_model({1, 3, 240, 320}, {{"heatmaps", {1, 3, 60, 80}}, {"segmentation", {1, 3, 60, 80}}}));
   const std::string error = load_error(file);
   EXPECT_NE(error.find(file.string()), std::string::npos) << error;
@@ -96,7 +91,7 @@ TEST(VisionNetwork, WrongInputSizeIsNamed) {
 }
 
 TEST(VisionNetwork, WrongOutputsAreNamed) {
-  const fs::path dir = case_dir();
+  const ScratchDir dir;
   const fs::path renamed =
       write(dir / "renamed.onnx", relu_model({1, 3, 224, 320}, {{"y", {1, 3, 56, 80}}, {"z", {1, 3, 56, 80}}}));
   std::string error = load_error(renamed);
@@ -112,7 +107,8 @@ TEST(VisionNetwork, WrongOutputsAreNamed) {
 
 TEST(VisionNetwork, DeclaredShapesThatDoNotRunAreCaught) {
   // declares the right outputs, but a Relu gives them at the input's size
-  const fs::path file = write(case_dir() / "lies.onnx",
+  const ScratchDir dir;
+  const fs::path file = write(dir / "lies.onnx",
                               relu_model({1, 3, 224, 320}, {{"heatmaps", {1, 3, 56, 80}}, {"segmentation", {1, 3, 56, 80}}}));
   const std::string error = load_error(file);
   EXPECT_NE(error.find(file.string()), std::string::npos) << error;

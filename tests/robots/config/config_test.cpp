@@ -1,9 +1,12 @@
 #include "robots/config/config.h"
+#include "tests/support/scratch_dir.h"
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
+
+using adultsim::test::ScratchDir;
 
 namespace {
 
@@ -119,8 +122,7 @@ TEST(Config, MalformedAssignmentsAreErrors) {
 }
 
 TEST(Config, MissingAndMalformedFilesNameTheFile) {
-  const auto dir = std::filesystem::temp_directory_path() / "adultsim_config_test";
-  std::filesystem::create_directories(dir);
+  const ScratchDir dir;
   const auto bad = dir / "bad.yaml";
   std::ofstream(bad) << "a: [1, 2\nb: 3\n";
   config::Layers layers;

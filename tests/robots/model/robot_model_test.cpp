@@ -1,9 +1,12 @@
 #include "robots/model/robot_model.h"
+#include "tests/support/scratch_dir.h"
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
+
+using adultsim::test::ScratchDir;
 
 namespace {
 
@@ -72,10 +75,6 @@ TEST(RobotModel, StandingPoseHasTheCentreOfMassOverTheFeet) {
 class BadDescription : public ::testing::Test {
  protected:
   void SetUp() override {
-    // ctest runs the cases in parallel: each gets its own folder
-    dir_ = std::filesystem::temp_directory_path() /
-           (std::string("adultsim_bad_robot_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    std::filesystem::remove_all(dir_);
     std::filesystem::create_directories(dir_ / "bot");
     std::filesystem::copy_file(robots::RobotModel::default_robots_dir() / "nimbro_op2x" / "nimbro_op2x.urdf",
                                dir_ / "bot" / "nimbro_op2x.urdf");
@@ -83,7 +82,7 @@ class BadDescription : public ::testing::Test {
                                dir_ / "bot" / "robot.yaml");
   }
   void append_yaml(const std::string& text) { std::ofstream(dir_ / "bot" / "robot.yaml", std::ios::app) << text; }
-  std::filesystem::path dir_;
+  const ScratchDir dir_;
 };
 
 TEST_F(BadDescription, UnknownRobotNamesTheKnownTypes) {
