@@ -46,6 +46,10 @@ endif()
 if(TARGET agent AND EXISTS ${CMAKE_SOURCE_DIR}/tools/gait/CMakeLists.txt)
   add_subdirectory(tools/gait)
 endif()
+# localization logs are replayed through the robot's localization
+if(TARGET agent_soccer)
+  add_subdirectory(tools/localization_replay)
+endif()
 # the get-up viewer runs the robot software and renders side views
 if(TARGET agent AND TARGET render_io AND EXISTS ${CMAKE_SOURCE_DIR}/tools/getup/CMakeLists.txt)
   add_subdirectory(tools/getup)

@@ -158,10 +158,14 @@ struct TeamChannelConfig {
 struct TelemetryConfig {
   bool enabled = false;
   int robot = 0;
+  /// Every soccer robot writes localization_<robot id>.log into the output folder: its
+  /// localization's inputs and the truth at each sample, for build/bin/localization_replay.
+  bool localization_logs = false;
   template <class V>
   void visit(V& v) {
     v("enabled", enabled);
     v("robot", robot, {0, 21});
+    v("localization_logs", localization_logs);
   }
 };
 

@@ -7,6 +7,7 @@
 #include "matches/output.h"
 #include "matches/robot_stats.h"
 #include "matches/worker_pool.h"
+#include "robots/stats/median.h"
 #include "referee/gc_udp.h"
 #include "referee/referee.h"
 #include "render/renderer.h"
@@ -53,14 +54,6 @@ struct TeamMessageInFlight {
   std::size_t receiver = 0;
   std::vector<std::uint8_t> bytes;
 };
-
-double median(std::vector<double> values) {
-  if (values.empty()) return 0.0;
-  const auto mid = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
-  std::nth_element(values.begin(), mid, values.end());
-  if (values.size() % 2 == 1) return *mid;
-  return 0.5 * (*mid + *std::max_element(values.begin(), mid));
-}
 
 // seconds spent in each part of the loop: wall time on the main thread, except for the camera
 // work (CPU time summed over the threads that did it, beside the loop)
@@ -187,6 +180,14 @@ nlohmann::json run_match(const MatchConfig& match, const RunOptions& options) {
       if (slot.soccer && p.perception == "oracle")
         slot.oracle = std::make_unique<OraclePerception>(match.world.field, *model, static_cast<int>(slots.size()), p.oracle,
                                                          robots::Random(static_cast<std::uint64_t>(match.seed), name + "/oracle"));
+      if (slot.soccer && match.telemetry.localization_logs) {
+        const std::string id = "team" + std::to_string(match.teams[t].number) + "_player" + std::to_string(p.number);
+        try {
+          slot.soccer->log_localization(options.out_dir / ("localization_" + id + ".log"));
+        } catch (const agent::LocalizationLogError& e) {
+          throw config::Error(std::string("telemetry.localization_logs: ") + e.what());
+        }
+      }
       slots.push_back(std::move(slot));
     }
   world.place_ball({match.ball.position.x_m, match.ball.position.y_m, match.world.ball.radius_m});
@@ -342,11 +343,14 @@ nlohmann::json run_match(const MatchConfig& match, const RunOptions& options) {
           out.game.penalised)
         continue;
       const int sign = ref ? ref->attack_sign(slot.team) : (slot.team == 0 ? 1 : -1);
-      const Eigen::Vector2d truth_m = sign * gt.robots[i].X_FieldTrunk.translation().head<2>();
-      const double error_m = (out.pose.X_FieldRobot.translation_m - truth_m).norm();
-      slot.localization_errors_m.push_back(error_m);
+      const Eigen::Isometry3d& X_FieldTrunk = gt.robots[i].X_FieldTrunk;
+      const double heading_rad = std::atan2(X_FieldTrunk.linear()(1, 0), X_FieldTrunk.linear()(0, 0)) + (sign < 0 ? M_PI : 0.0);
+      const agent::Pose2 truth(sign * X_FieldTrunk.translation().head<2>(), agent::wrap_angle(heading_rad));
+      if (agent::LocalizationLogWriter* log = slot.soccer->localization_log()) log->truth(gt.time_us, truth);
+      const agent::LocalizationSample sample = agent::sample_localization(out.pose.X_FieldRobot, truth);
+      slot.localization_errors_m.push_back(sample.error_m);
       // the field is point-symmetric: a robot that took one end for the other plays towards its own goal
-      if (error_m > 1.0 && (out.pose.X_FieldRobot.translation_m + truth_m).norm() < 1.0) ++slot.localization_mirrored;
+      slot.localization_mirrored += sample.mirrored;
     }
   };
   auto route_team_messages = [&](robots::TimeUs now_us) {
@@ -565,7 +569,8 @@ nlohmann::json run_match(const MatchConfig& match, const RunOptions& options) {
       r["behaviour"] = slots[i].config->behaviour;
       r["perception"] = slots[i].config->perception;
       r["kicks"] = slots[i].soccer->kicks();
-      r["localization_error_median_m"] = median(slots[i].localization_errors_m);
+      r["localization_error_median_m"] =
+          slots[i].localization_errors_m.empty() ? 0.0 : robots::median(slots[i].localization_errors_m);
       r["localization_samples"] = slots[i].localization_errors_m.size();
       r["localization_mirrored_share"] =
           slots[i].localization_errors_m.empty()
@@ -579,6 +584,8 @@ nlohmann::json run_match(const MatchConfig& match, const RunOptions& options) {
     }
     result["robots"].push_back(r);
   }
+  for (auto& slot : slots)
+    if (slot.soccer && slot.soccer->localization_log()) slot.soccer->localization_log()->flush();
   write_file_atomic(options.out_dir / "result.json", result.dump(2) + "\n");
   return result;
 }

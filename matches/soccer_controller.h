@@ -68,6 +68,10 @@ class SoccerController : public RobotController {
   int bad_game_controller_packets() const { return bad_packets_; }
   /// The percepts of the newest camera frame that reached the agent.
   const agent::VisionPercepts& latest_percepts() const { return percepts_; }
+  /// Writes the agent's localization log to `file`, before the first tick (localization_log.h).
+  void log_localization(const std::filesystem::path& file) { agent_.log_localization(file); }
+  /// The open localization log, if any: the runner adds the truth where it samples the estimate.
+  agent::LocalizationLogWriter* localization_log() { return agent_.localization_log(); }
   /// Camera frames whose percepts reached the agent, and those among them that showed a ball.
   int percept_frames() const { return percept_frames_; }
   int percept_frames_with_ball() const { return percept_frames_with_ball_; }

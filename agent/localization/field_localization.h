@@ -218,6 +218,7 @@ class FieldLocalization {
   const RobotPose& pose() const { return pose_; }
   std::span<const Particle> particles() const { return particles_; }
   const FieldLocalizationParams& params() const { return params_; }
+  const robots::FieldSpec& field() const { return field_; }
   /// The initial placement and re-entry hypotheses (robot standing on the touch line).
   std::vector<Pose2> initial_placement_poses() const;
   std::vector<Pose2> penalty_reentry_poses() const;

@@ -11,6 +11,7 @@ add_library(agent_soccer
   ../behaviour/force_field_behaviour.cpp
   ../localization/field_distance_grid.cpp
   ../localization/field_localization.cpp
+  ../localization/localization_log.cpp
   ../world_model/ball_filter.cpp
   ../world_model/game_state_tracker.cpp
   ../world_model/obstacle_tracker.cpp

@@ -15,6 +15,7 @@ std::string random_stream_name(const SoccerAgentParams& p) {
 SoccerAgent::SoccerAgent(const robots::FieldSpec& field, const SoccerAgentParams& params, std::uint64_t match_seed,
                          VelocityToCommand convert)
     : params_(params),
+      match_seed_(match_seed),
       localization_(field, params.localization, robots::Random(match_seed, random_stream_name(params))),
       ball_filter_(params.ball),
       obstacle_tracker_(params.obstacles),
@@ -95,6 +96,12 @@ TeamMessage SoccerAgent::team_message(robots::TimeUs now_us, bool fallen) const 
   return m;
 }
 
+void SoccerAgent::log_localization(const std::filesystem::path& file) {
+  if (last_tick_us_) throw std::logic_error("SoccerAgent::log_localization after the first tick");
+  localization_log_ = std::make_unique<LocalizationLogWriter>(
+      file, LocalizationLogHeader{match_seed_, random_stream_name(params_), localization_.field(), localization_.params()});
+}
+
 void SoccerAgent::tick(const SoccerAgentInput& in, SoccerAgentOutput* out) {
   const double dt_s = last_tick_us_ ? std::max(0.0, robots::to_seconds(in.now_us - *last_tick_us_)) : 0.0;
   last_tick_us_ = in.now_us;
@@ -105,17 +112,24 @@ void SoccerAgent::tick(const SoccerAgentInput& in, SoccerAgentOutput* out) {
   game_state_.update(in.now_us, in.game_control, ball_, &game_);
 
   // events: a new half, a penalty, a fall
-  if (game_.from_game_controller && game_.state == GameInfo::State::initial && last_state_ && *last_state_ != GameInfo::State::initial)
+  // each localization call goes to the log first, when there is one
+  LocalizationLogWriter* const log = localization_log_.get();
+  if (game_.from_game_controller && game_.state == GameInfo::State::initial && last_state_ && *last_state_ != GameInfo::State::initial) {
+    if (log) log->initial_placement();
     localization_.reset_to_initial_placement();
+  }
   if (game_.from_game_controller) last_state_ = game_.state;
   if (game_.penalised != was_penalised_) {
     // the referee puts the robot back on the touch line away from the ball
-    localization_.reset_to_penalty_reentry(reentry_ball_m());
+    const std::optional<Eigen::Vector2d> ball_m = reentry_ball_m();
+    if (log) log->penalty_reentry(ball_m);
+    localization_.reset_to_penalty_reentry(ball_m);
     ball_filter_.reset();
     obstacle_tracker_.reset();
     was_penalised_ = game_.penalised;
   }
   if (in.fallen != was_fallen_) {
+    if (log) log->fall();
     localization_.spread_after_fall();
     was_fallen_ = in.fallen;
   }
@@ -123,8 +137,13 @@ void SoccerAgent::tick(const SoccerAgentInput& in, SoccerAgentOutput* out) {
   // localization, ball and obstacles; the carried robot's odometry and the lying robot's eyes lie
   const Pose2 motion = game_.penalised ? Pose2() : odometry;
   const bool see = in.percepts && in.percepts->valid && !in.fallen;
+  if (log) log->predict(motion, in.now_us);
   localization_.predict(motion, in.now_us);
-  if (see) localization_.update(*in.percepts, localization_context(game_));
+  if (see) {
+    const LocalizationContext context = localization_context(game_);
+    if (log) log->update(*in.percepts, context);
+    localization_.update(*in.percepts, context);
+  }
   pose_ = localization_.pose();
   ball_filter_.predict(dt_s, motion);
   if (see) ball_filter_.update(*in.percepts);

@@ -29,6 +29,7 @@
 #include "agent/behaviour/behaviour.h"
 #include "agent/behaviour/force_field_behaviour.h"
 #include "agent/localization/field_localization.h"
+#include "agent/localization/localization_log.h"
 #include "agent/representations/vision.h"
 #include "agent/world_model/ball_filter.h"
 #include "agent/world_model/game_state_tracker.h"
@@ -136,6 +137,12 @@ class SoccerAgent {
   const FieldLocalization& localization() const { return localization_; }
   const SoccerAgentParams& params() const { return params_; }
 
+  /// From now on writes the localization's inputs to `file` (localization_log.h); before the
+  /// first tick only, so that a replay starts where the agent did.
+  void log_localization(const std::filesystem::path& file);
+  /// The open localization log, if any (the simulator adds its truth samples to it).
+  LocalizationLogWriter* localization_log() { return localization_log_.get(); }
+
  private:
   /// The best teammate ball for the localization context (unset when none qualifies).
   void teammate_ball(LocalizationContext* context) const;
@@ -146,7 +153,9 @@ class SoccerAgent {
   TeamMessage team_message(robots::TimeUs now_us, bool fallen) const;
 
   SoccerAgentParams params_;
+  std::uint64_t match_seed_;
   FieldLocalization localization_;
+  std::unique_ptr<LocalizationLogWriter> localization_log_;
   BallFilter ball_filter_;
   ObstacleTracker obstacle_tracker_;
   GameStateTracker game_state_;

@@ -29,6 +29,7 @@ if(TARGET agent_soccer)
       behaviour/force_field_behaviour
       localization/field_distance_grid
       localization/field_localization
+      localization/localization_log
       soccer/soccer_agent
       world_model/ball_filter
       world_model/game_state_tracker

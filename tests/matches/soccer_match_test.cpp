@@ -1,4 +1,5 @@
 // Refereed 2 vs 2 games of the soccer software with oracle perception, short enough for ctest.
+#include "agent/localization/localization_log.h"
 #include "matches/match_config.h"
 #include "matches/runner.h"
 #include "robots/model/robot_model.h"
@@ -98,6 +99,25 @@ TEST(SoccerMatch, BaselineTeamPlaysToo) {
   EXPECT_EQ(r["robots"][0]["behaviour"], "force_field");
   EXPECT_EQ(r["robots"][2]["behaviour"], "baseline");
   EXPECT_GT(r["robots"][2]["distance_m"].get<double>() + r["robots"][3]["distance_m"].get<double>(), 2.0);
+}
+
+// Localization logs replay to the game's own figures, and writing them changes nothing.
+TEST(SoccerMatch, LocalizationLogsReplayToTheGamesFigures) {
+  const matches::Overrides plain = short_game(20.0);
+  matches::Overrides logged = plain;
+  logged.set.push_back("telemetry.localization_logs=true");
+  const ScratchDir out("logs");
+  const nlohmann::json with_logs = run(kOracle, logged, out);
+  EXPECT_EQ(without_wall_time(with_logs).dump(), without_wall_time(run(kOracle, plain, ScratchDir("plain"))).dump());
+  for (const auto& r : with_logs["robots"]) {
+    const fs::path file = out / ("localization_" + r["id"].get<std::string>() + ".log");
+    ASSERT_TRUE(fs::exists(file)) << file;
+    const agent::LocalizationLog log = agent::read_localization_log(file);
+    const agent::ReplayResult replayed = agent::replay(log, log.header.params);
+    ASSERT_GE(replayed.errors_m.size(), 5u) << "a sample a second in play";
+    EXPECT_EQ(replayed.errors_m.size(), r["localization_samples"].get<std::size_t>());
+    EXPECT_EQ(replayed.median_error_m(), r["localization_error_median_m"].get<double>()) << r["id"];
+  }
 }
 
 void expect_rejected(const fs::path& file, const std::string& assignment, const std::vector<std::string>& words) {

@@ -16,6 +16,7 @@
 #include "render/scene.h"
 #include "robots/config/config.h"
 #include "robots/random/random.h"
+#include "robots/stats/median.h"
 #include "tools/dataset/scene_sampler.h"
 
 #include <CLI/CLI.hpp>
@@ -65,13 +66,6 @@ double thread_cpu_ms() {
   timespec t{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
   return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return std::nan("");
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
 double ratio(int a, int b) { return b > 0 ? static_cast<double>(a) / b : std::nan(""); }
@@ -343,7 +337,7 @@ int main(int argc, char** argv) {
          {{"recall_0_5m", number_or_null(ratio(ball_near.found, ball_near.seen))},
           {"recall_5_10m", number_or_null(ratio(ball_far.found, ball_far.seen))},
           {"precision", number_or_null(ratio(ball_true_detections, ball_detections))},
-          {"median_rel_error", number_or_null(median(ball_rel_errors))},
+          {"median_rel_error", number_or_null(robots::median(ball_rel_errors))},
           {"counts",
            {{"0_5m", ball_near.to_json()},
             {"5_10m", ball_far.to_json()},
@@ -365,11 +359,11 @@ int main(int argc, char** argv) {
         {"line_iou_full_res", number_or_null(line_iou_full.value())},
         {"field_iou_full_res", number_or_null(field_iou_full.value())},
         {"timing",
-         {{"render_ms", number_or_null(median(render_ms))},
-          {"inference_ms", number_or_null(median(inference_ms))},
-          {"postprocess_ms", number_or_null(median(postprocess_ms))},
-          {"render_cpu_ms", number_or_null(median(render_cpu_ms))},
-          {"inference_cpu_ms", number_or_null(median(inference_cpu_ms))},
+         {{"render_ms", number_or_null(robots::median(render_ms))},
+          {"inference_ms", number_or_null(robots::median(inference_ms))},
+          {"postprocess_ms", number_or_null(robots::median(postprocess_ms))},
+          {"render_cpu_ms", number_or_null(robots::median(render_cpu_ms))},
+          {"inference_cpu_ms", number_or_null(robots::median(inference_cpu_ms))},
           {"statistic", "median per frame, one thread; *_ms wall clock, *_cpu_ms the thread's CPU time"},
           {"width_px", camera_model.width_px()},
           {"height_px", camera_model.height_px()}}},

@@ -1,0 +1,95 @@
+// Replays localization logs (written by a match with telemetry.localization_logs=true) through
+// the robot's FieldLocalization and prints how the estimate did against the logged truth:
+//   build/bin/localization_replay OUT/localization_*.log [--set key=value ...] [--threads N] [--json FILE]
+// --set changes the logged localization parameters (keys as under soccer.localization, e.g.
+// circle_weight=3). With the logged parameters the figures are those of the game itself.
+#include "agent/localization/localization_log.h"
+#include "robots/config/config.h"
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <fstream>
+#include <future>
+#include <iostream>
+#include <vector>
+
+namespace {
+
+struct Figures {
+  std::string file;
+  agent::ReplayResult result;
+};
+
+agent::FieldLocalizationParams with_overrides(const agent::FieldLocalizationParams& logged, const std::string& file,
+                                              const std::vector<std::string>& sets) {
+  config::Layers layers;
+  layers.merge(config::to_yaml(logged), file + " (logged parameters)");
+  for (const auto& s : sets) layers.set(s);
+  return config::read<agent::FieldLocalizationParams>(layers, "");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"localization_replay: a game's localization inputs through FieldLocalization again"};
+  std::vector<std::string> files;
+  std::vector<std::string> sets;
+  int threads = 1;
+  std::string json_file;
+  app.add_option("logs", files, "localization logs (localization_<robot>.log)")->required();
+  app.add_option("--set", sets, "key=value: a localization parameter (as under soccer.localization)");
+  app.add_option("--threads", threads, "logs replayed at once")->check(CLI::PositiveNumber);
+  app.add_option("--json", json_file, "also write the figures as JSON");
+  CLI11_PARSE(app, argc, argv);
+
+  std::vector<Figures> figures;
+  try {
+    // read and configure everything first: a bad file or key fails before any replay runs
+    std::vector<agent::LocalizationLog> logs;
+    std::vector<agent::FieldLocalizationParams> params;
+    for (const auto& f : files) {
+      logs.push_back(agent::read_localization_log(f));
+      params.push_back(with_overrides(logs.back().header.params, f, sets));
+    }
+    figures.resize(files.size());
+    for (std::size_t begin = 0; begin < files.size(); begin += static_cast<std::size_t>(threads)) {
+      std::vector<std::future<agent::ReplayResult>> running;
+      const std::size_t end = std::min(files.size(), begin + static_cast<std::size_t>(threads));
+      for (std::size_t i = begin; i < end; ++i)
+        running.push_back(std::async(std::launch::async, [&, i] { return agent::replay(logs[i], params[i]); }));
+      for (std::size_t i = begin; i < end; ++i) figures[i] = {files[i], running[i - begin].get()};
+    }
+  } catch (const agent::LocalizationLogError& e) {
+    std::fprintf(stderr, "localization_replay: %s\n", e.what());
+    return 2;
+  } catch (const config::Error& e) {
+    std::fprintf(stderr, "localization_replay: %s\n", e.what());
+    return 2;
+  }
+
+  nlohmann::json out = nlohmann::json::array();
+  std::printf("%-40s %7s %9s %7s %7s %8s %6s\n", "log", "samples", "median_m", ">0.3m", ">1m", "mirrored", "jumps");
+  for (const auto& f : figures) {
+    const agent::ReplayResult& r = f.result;
+    const double mirrored = r.errors_m.empty() ? 0.0 : static_cast<double>(r.mirrored) / static_cast<double>(r.errors_m.size());
+    std::printf("%-40s %7zu %9.3f %7.3f %7.3f %8.3f %6d\n", std::filesystem::path(f.file).filename().c_str(),
+                r.errors_m.size(), r.median_error_m(), r.share_above(0.3), r.share_above(1.0), mirrored, r.jumps);
+    out.push_back({{"log", f.file},
+                   {"samples", r.errors_m.size()},
+                   {"localization_error_median_m", r.median_error_m()},
+                   {"share_above_0_3_m", r.share_above(0.3)},
+                   {"share_above_1_m", r.share_above(1.0)},
+                   {"localization_mirrored_share", mirrored},
+                   {"jumps", r.jumps}});
+  }
+  if (!json_file.empty()) {
+    std::ofstream(json_file) << out.dump(2) << "\n";
+    if (!std::ifstream(json_file)) {
+      std::fprintf(stderr, "localization_replay: %s: cannot write\n", json_file.c_str());
+      return 2;
+    }
+  }
+  return 0;
+}
