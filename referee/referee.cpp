@@ -43,7 +43,8 @@ Durations::Durations(const RefereeConfig& c)
       pushing_contact(robots::from_seconds(c.pushing_contact_s)),
       pushing_window(robots::from_seconds(c.pushing_window_s)),
       foul_immunity(robots::from_seconds(c.foul_immunity_s)),
-      stuck(robots::from_seconds(c.stuck_timeout_s)) {}
+      stuck(robots::from_seconds(c.stuck_timeout_s)),
+      charging_velocity_window(robots::from_seconds(c.charging_velocity_window_s)) {}
 
 void validate(const RefereeConfig& c, const std::string& path) {
   auto key = [&](const char* name) { return path.empty() ? std::string(name) : path + "." + name; };
@@ -146,6 +147,7 @@ std::vector<Command> Referee::Impl::step(const world::GroundTruth& s) {
   const bool first = !started;
   const TimeUs dt = first ? 0 : s.time_us - now_us;
   now_us = s.time_us;
+  record_velocities();
   if (first) {
     started = true;
     last_ball_inside_m = s.ball.position_m;
@@ -176,8 +178,19 @@ Eigen::Vector2d Referee::Impl::trunk_xy(int robot) const {
 
 double Referee::Impl::trunk_yaw(int robot) const { return yaw_of(truth->robots[robot].X_FieldTrunk); }
 
-Eigen::Vector2d Referee::Impl::trunk_velocity_xy(int robot) const {
-  return truth->robots[robot].trunk_velocity_mps.head<2>();
+void Referee::Impl::record_velocities() {
+  for (std::size_t i = 0; i < robots.size(); ++i) {
+    auto& recent = robots[i].recent_velocities_mps;
+    recent.emplace_back(now_us, truth->robots[i].trunk_velocity_mps.head<2>());
+    while (recent.size() > 1 && recent.front().first <= now_us - dur.charging_velocity_window) recent.pop_front();
+  }
+}
+
+Eigen::Vector2d Referee::Impl::walking_velocity_xy(int robot) const {
+  const auto& recent = robots[robot].recent_velocities_mps;
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  for (const auto& [t, v] : recent) sum += v;
+  return recent.empty() ? sum : sum / static_cast<double>(recent.size());
 }
 
 bool Referee::Impl::is_goalkeeper(int robot) const {

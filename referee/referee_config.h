@@ -65,6 +65,10 @@ struct RefereeConfig {
   double pushing_distance_threshold_m = 0.1; ///< and this much farther from the ball than the victim
   double charging_speed_mps = 0.2;           ///< charging: faster than this
   double charging_direction_deg = 30.0;      ///< and moving within this angle of the target
+  /// The speeds above are walking speeds: the trunk velocity averaged over this window, about
+  /// one gait cycle, as a referee watches a robot walk rather than its trunk sway within a step
+  /// (the sway alone reaches 0.2-0.35 m/s; 0: the instantaneous velocity).
+  double charging_velocity_window_s = 1.0;
   double foul_ball_distance_m = 1.0;         ///< offender closer to the ball: free kick; farther: removal
   double foul_immunity_s = 2.0;              ///< after a foul, its robots are not called again for this long
 
@@ -114,6 +118,7 @@ struct RefereeConfig {
     v("pushing_distance_threshold_m", pushing_distance_threshold_m, config::Range{0.0, 5.0});
     v("charging_speed_mps", charging_speed_mps, config::Range{0.0, 10.0});
     v("charging_direction_deg", charging_direction_deg, config::Range{0.0, 180.0});
+    v("charging_velocity_window_s", charging_velocity_window_s, config::Range{0.0, 10.0});
     v("foul_ball_distance_m", foul_ball_distance_m, config::Range{0.0, 20.0});
     v("foul_immunity_s", foul_immunity_s, config::Range{0.0, 60.0});
     v("stuck_timeout_s", stuck_timeout_s, config::Range{1.0, 3600.0});

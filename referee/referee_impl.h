@@ -21,7 +21,7 @@ struct Durations {
   TimeUs initial, ready, set, half, half_time_break, extra_half;
   TimeUs shootout_trial, shootout_set, shootout_ball_rest;
   TimeUs in_play_timeout, placement, positioning, removal, penalty;
-  TimeUs fallen, off_turf, holding, pushing_contact, pushing_window, foul_immunity, stuck;
+  TimeUs fallen, off_turf, holding, pushing_contact, pushing_window, foul_immunity, stuck, charging_velocity_window;
 };
 
 /// How the ball is waiting to come into play.
@@ -36,6 +36,8 @@ struct RobotState {
   TimeUs holding_us = 0;
   TimeUs immunity_left_us = 0;
   bool was_touching = false;
+  /// Trunk velocities (m/s, field plane) of the ticks within the charging velocity window.
+  std::deque<std::pair<TimeUs, Eigen::Vector2d>> recent_velocities_mps;
   bool active() const { return record.penalty == Penalty::kNone; }
 };
 
@@ -117,7 +119,9 @@ struct Referee::Impl {
   int team_of(int robot) const { return robots[robot].record.team; }
   Eigen::Vector2d trunk_xy(int robot) const;
   double trunk_yaw(int robot) const;
-  Eigen::Vector2d trunk_velocity_xy(int robot) const;
+  /// The walking velocity: the trunk's, averaged over the charging velocity window.
+  Eigen::Vector2d walking_velocity_xy(int robot) const;
+  void record_velocities();
   Eigen::Vector3d ball_m() const { return truth->ball.position_m; }
   Eigen::Vector2d ball_xy() const { return truth->ball.position_m.head<2>(); }
   bool is_goalkeeper(int robot) const;

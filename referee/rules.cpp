@@ -242,7 +242,7 @@ void Referee::Impl::check_pushing(TimeUs dt) {
 }
 
 bool Referee::Impl::moves_towards(int robot, const Eigen::Vector2d& target) const {
-  const Eigen::Vector2d v = trunk_velocity_xy(robot);
+  const Eigen::Vector2d v = walking_velocity_xy(robot);
   if (v.norm() <= config.charging_speed_mps) return false;
   return angle_between(v, target - trunk_xy(robot)) <= config.charging_direction_deg * M_PI / 180.0;
 }
@@ -274,8 +274,8 @@ bool Referee::Impl::check_foul(int offender, int victim, const Eigen::Vector2d& 
                   fixed(config.pushing_window_s) + " s, " + fixed(behind_m) + " m farther from the ball");
     return true;
   }
-  const double v_off = trunk_velocity_xy(offender).norm();
-  const double v_vic = trunk_velocity_xy(victim).norm();
+  const double v_off = walking_velocity_xy(offender).norm();
+  const double v_vic = walking_velocity_xy(victim).norm();
   if (v_off <= config.charging_speed_mps) return false;
   if (near_ball) {
     if (!moves_towards(victim, ball)) return false;

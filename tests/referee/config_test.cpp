@@ -36,6 +36,7 @@ TEST(referee_config, DefaultsAreTheRules) {
   EXPECT_EQ(c.pushing_distance_threshold_m, 0.1);
   EXPECT_EQ(c.charging_speed_mps, 0.2);
   EXPECT_EQ(c.charging_direction_deg, 30.0);
+  EXPECT_EQ(c.charging_velocity_window_s, 1.0);
   EXPECT_EQ(c.stuck_timeout_s, 120.0);
   EXPECT_EQ(c.stuck_distance_m, 0.05);
   EXPECT_FALSE(c.knock_out);

@@ -111,6 +111,7 @@ TEST(referee_full_game, TwoHalvesToTheFinalWhistle) {
   set_pose(g.truth.robots[1], 3.0, 3.0);
   set_pose(g.truth.robots[3], 3.4, 3.0);
   g.truth.robots[1].trunk_velocity_mps = {0.6, 0.0, 0.0};
+  g.walk_for(1.0);
   g.truth.robot_contacts = {{3, 1, {3.2, 3.0, 0.5}}};
   g.tick();
   g.truth.robot_contacts.clear();

@@ -248,6 +248,7 @@ TEST(referee_game_flow, WarningsLeadToYellowAndRedCards) {
     set_pose(g.truth.robots[1], 2.0, 2.0);
     set_pose(g.truth.robots[3], 2.4, 2.0);
     g.truth.robots[1].trunk_velocity_mps = {0.5, 0.0, 0.0};
+    g.walk_for(1.0);
     g.truth.robot_contacts = {{1, 3, {2.2, 2.0, 0.5}}};
     g.tick();
     g.truth.robot_contacts.clear();

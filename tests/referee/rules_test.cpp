@@ -435,6 +435,7 @@ TEST(referee_rules, ChargingFarFromTheBallIsARemovalPenalty) {
   g.to_live_ball(-3.0, 0.0);
   contact(g, {3.0, 2.0}, {3.4, 2.0}, {3.2, 2.0});
   g.truth.robots[1].trunk_velocity_mps = {0.5, 0.0, 0.0};
+  g.walk_for(1.0);
   g.tick();
   EXPECT_EQ(g.count(EventKind::kPushing), 1);
   EXPECT_EQ(g.record(1).penalty, Penalty::kPhysicalContact);
@@ -447,10 +448,32 @@ TEST(referee_rules, NoChargeBelowTheSpeedOrAwayFromTheOpponent) {
   g.to_live_ball(-3.0, 0.0);
   contact(g, {3.0, 2.0}, {3.4, 2.0}, {3.2, 2.0});
   g.truth.robots[1].trunk_velocity_mps = {0.19, 0.0, 0.0};
-  g.run_for(0.5);
+  g.run_for(1.5);
   g.truth.robots[1].trunk_velocity_mps = {0.0, 0.5, 0.0};  // 90 degrees off the opponent
-  g.run_for(0.5);
+  g.run_for(1.5);
   EXPECT_EQ(g.count(EventKind::kPushing), 0);
+}
+
+// A walking robot's trunk sways from foot to foot faster than the charging speed; the referee
+// judges the walking velocity over a gait cycle, as it sees the robot walk.
+TEST(referee_rules, TrunkSwayOfARobotWalkingOnTheSpotIsNoCharge) {
+  ScriptedGame g(no_stuck());
+  g.to_live_ball(-3.0, 0.0);
+  contact(g, {3.0, 2.0}, {3.4, 2.0}, {3.2, 2.0});
+  // a sway of 0.35 m/s, reversing every step (0.27 s), towards the opponent and away
+  for (int step = 0; step < 12; ++step) {
+    g.truth.robots[1].trunk_velocity_mps = {step % 2 ? -0.35 : 0.35, 0.0, 0.0};
+    g.run_for(0.27);
+  }
+  EXPECT_EQ(g.count(EventKind::kPushing), 0);
+  RefereeConfig instantaneous = no_stuck();
+  instantaneous.charging_velocity_window_s = 0.0;
+  ScriptedGame h(instantaneous);
+  h.to_live_ball(-3.0, 0.0);
+  contact(h, {3.0, 2.0}, {3.4, 2.0}, {3.2, 2.0});
+  h.truth.robots[1].trunk_velocity_mps = {0.35, 0.0, 0.0};
+  h.tick();
+  EXPECT_EQ(h.count(EventKind::kPushing), 1) << "judged on the trunk's instantaneous velocity it would be";
 }
 
 TEST(referee_rules, ShortOrEvenContactNearTheBallIsNoFoul) {
@@ -476,6 +499,7 @@ TEST(referee_rules, ChargingAnOpponentWhoPlaysTheBall) {
   contact(g, {1.5, 0.5}, {1.5, 0.1}, {1.5, 0.3});
   g.truth.robots[3].trunk_velocity_mps = {-0.3, 0.0, 0.0};
   g.truth.robots[1].trunk_velocity_mps = {0.0, -0.4, 0.0};
+  g.walk_for(1.0);
   g.tick();
   EXPECT_EQ(g.count(EventKind::kPushing), 1);
   EXPECT_EQ(g.events_of(EventKind::kPushing)[0].robot, 1);
@@ -513,6 +537,7 @@ TEST(referee_rules, FoulImmunityAfterAFoul) {
     g.truth.robots[1].trunk_velocity_mps = {0.0, -0.4, 0.0};
   };
   charge();
+  g.walk_for(1.0);
   g.tick();
   ASSERT_EQ(g.count(EventKind::kPushing), 1);
   // the free kick moved both away from the ball; they charge again at once, but the immunity holds

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <functional>
+#include <utility>
 #include <vector>
 
 namespace referee::testing {
@@ -79,6 +80,14 @@ class ScriptedGame {
   void run_for(double seconds) {
     const auto ticks = static_cast<long>(std::llround(seconds * 1e6 / kTickUs));
     for (long i = 0; i < ticks; ++i) tick();
+  }
+
+  /// Runs `seconds` with the robots' trunk velocities as they are set and no contact: the
+  /// referee judges walking velocities, averaged over its charging velocity window.
+  void walk_for(double seconds) {
+    const auto contacts = std::exchange(truth.robot_contacts, {});
+    run_for(seconds);
+    truth.robot_contacts = contacts;
   }
 
   /// Ticks until `done` holds (checked after each tick); false if `max_seconds` passed first.
