@@ -18,6 +18,17 @@ double robust_log_likelihood(double error, double sigma, double outlier_share) {
 
 }  // namespace
 
+std::vector<Eigen::Vector2d> line_point_subset(const std::vector<Eigen::Vector2d>& points_m, int max_points) {
+  // an even subset, so that far and near points keep their proportions
+  const std::size_t n = points_m.size();
+  const std::size_t m = static_cast<std::size_t>(std::max(0, max_points));
+  if (n <= m) return points_m;
+  std::vector<Eigen::Vector2d> subset;
+  subset.reserve(m);
+  for (std::size_t k = 0; k < m; ++k) subset.push_back(points_m[k * n / m]);
+  return subset;
+}
+
 FieldLocalization::FieldLocalization(const robots::FieldSpec& field, const FieldLocalizationParams& params,
                                      robots::Random random)
     : field_(field), params_(params), random_(std::move(random)), grid_(field) {
@@ -193,15 +204,7 @@ void FieldLocalization::update(const VisionPercepts& percepts, const Localizatio
   last_percepts_us_ = percepts.stamp_us;
   own_half_ = context.own_half;
 
-  // an even subset of the line points, so that far and near points keep their proportions
-  std::vector<Eigen::Vector2d> line_points;
-  const std::size_t n_lines = percepts.line_points_m.size();
-  const std::size_t max_points = static_cast<std::size_t>(params_.max_line_points);
-  if (n_lines <= max_points) {
-    line_points = percepts.line_points_m;
-  } else if (max_points > 0) {
-    for (std::size_t k = 0; k < max_points; ++k) line_points.push_back(percepts.line_points_m[k * n_lines / max_points]);
-  }
+  const std::vector<Eigen::Vector2d> line_points = line_point_subset(percepts.line_points_m, params_.max_line_points);
 
   const double log_outside = std::log(std::max(params_.own_half_outside_factor, 1e-12));
   const double log_off_turf = std::log(std::max(params_.off_turf_factor, 1e-12));

@@ -185,6 +185,9 @@ struct LocalizationContext {
   bool teammate_ball_anchored = false;
 };
 
+/// The line points a frame's weighting uses: all of them, or an even subset of `max_points`.
+std::vector<Eigen::Vector2d> line_point_subset(const std::vector<Eigen::Vector2d>& points_m, int max_points);
+
 /// One pose hypothesis.
 struct Particle {
   Pose2 X_FieldRobot;

@@ -146,7 +146,7 @@ LocalizationLogHeader parse_header(const std::string& text, const Cursor& cursor
 }  // namespace
 
 LocalizationLogWriter::LocalizationLogWriter(const std::filesystem::path& file, const LocalizationLogHeader& header)
-    : file_(file), out_(file, std::ios::binary | std::ios::trunc) {
+    : file_(file), max_line_points_(header.params.max_line_points), out_(file, std::ios::binary | std::ios::trunc) {
   if (!out_) throw LocalizationLogError(file.string() + ": cannot open for writing");
   const std::string yaml = header_yaml(header);
   buffer_.append(kMagic, kMagicSize);
@@ -235,7 +235,7 @@ void LocalizationLogWriter::update(const VisionPercepts& percepts, const Localiz
   // what localization reads of the frame; robots and the field boundary stay out of the log
   e.percepts.valid = percepts.valid;
   e.percepts.stamp_us = percepts.stamp_us;
-  e.percepts.line_points_m = percepts.line_points_m;
+  e.percepts.line_points_m = line_point_subset(percepts.line_points_m, max_line_points_);
   e.percepts.goalposts = percepts.goalposts;
   e.percepts.penalty_marks = percepts.penalty_marks;
   e.percepts.balls = percepts.balls;

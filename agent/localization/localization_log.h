@@ -4,7 +4,9 @@
 // the estimate. Replaying a log through a FieldLocalization with the logged seed and parameters
 // gives the same estimates bit for bit; with other parameters it shows what they would have done
 // on the same game, in seconds instead of a whole vision match (build/bin/localization_replay).
-// Replay is open loop: the robot's path and its percepts stay those of the logged game.
+// Replay is open loop: the robot's path and its percepts stay those of the logged game. Of a
+// frame's line points the log keeps those the weighting uses (max_line_points of them, a vision
+// frame has hundreds), so a replay can use fewer line points than the game, not more.
 //
 // File: the text "adultsim localization log 1\n", a header (uint32 length, then YAML: match
 // seed, random stream name, field, localization parameters), then records, each a kind byte and
@@ -81,6 +83,7 @@ class LocalizationLogWriter {
 
  private:
   std::filesystem::path file_;
+  int max_line_points_;
   std::ofstream out_;
   std::string buffer_;
 };

@@ -168,6 +168,7 @@ TEST(LocalizationLog, ReplayWithTheLoggedParametersGivesTheSameEstimates) {
   const ScratchDir dir;
   FieldLocalizationParams params;
   params.particle_count = 150;
+  params.max_line_points = 12;  // fewer than a frame has: the log keeps the subset the weighting used
   const LocalizationLogHeader header = header_for(params);
   std::vector<Pose2> live;
   {
