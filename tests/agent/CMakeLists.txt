@@ -45,3 +45,10 @@ endif()
 if(TARGET agent_vision)
   add_subdirectory(vision)
 endif()
+
+# build/bin/localization_replay, run as a user would
+if(TARGET localization_replay)
+  adultsim_test(agent_localization_replay_test SOURCES localization/localization_replay_test.cpp LIBS agent_soccer)
+  target_compile_definitions(agent_localization_replay_test PRIVATE REPLAY_BINARY="$<TARGET_FILE:localization_replay>")
+  add_dependencies(agent_localization_replay_test localization_replay)
+endif()

@@ -1,6 +1,7 @@
 // Replays localization logs (written by a match with telemetry.localization_logs=true) through
 // the robot's FieldLocalization and prints how the estimate did against the logged truth:
 //   build/bin/localization_replay OUT/localization_*.log [--set key=value ...] [--threads N] [--json FILE]
+//                                 [--stream-suffix S]
 // --set changes the logged localization parameters (keys as under soccer.localization, e.g.
 // circle_weight=3). With the logged parameters the figures are those of the game itself.
 #include "agent/localization/localization_log.h"
@@ -42,6 +43,10 @@ int main(int argc, char** argv) {
   app.add_option("--set", sets, "key=value: a localization parameter (as under soccer.localization)");
   app.add_option("--threads", threads, "logs replayed at once")->check(CLI::PositiveNumber);
   app.add_option("--json", json_file, "also write the figures as JSON");
+  std::string stream_suffix;
+  app.add_option("--stream-suffix", stream_suffix,
+                 "appended to the logged random stream name: the same game with other noise draws (compare "
+                 "parameters over several, one game's figures move with the draws)");
   CLI11_PARSE(app, argc, argv);
 
   std::vector<Figures> figures;
@@ -51,6 +56,7 @@ int main(int argc, char** argv) {
     std::vector<agent::FieldLocalizationParams> params;
     for (const auto& f : files) {
       logs.push_back(agent::read_localization_log(f));
+      logs.back().header.random_stream += stream_suffix;
       params.push_back(with_overrides(logs.back().header.params, f, sets));
     }
     figures.resize(files.size());
