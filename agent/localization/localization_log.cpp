@@ -334,13 +334,14 @@ double ReplayResult::share_above(double m) const {
   return static_cast<double>(n) / static_cast<double>(errors_m.size());
 }
 
-ReplayResult replay(const LocalizationLog& log, const FieldLocalizationParams& params) {
+ReplayResult replay(const LocalizationLog& log, const FieldLocalizationParams& params, const ReplayObserver& observer) {
   FieldLocalization localization = make_localization(log.header, params);
   ReplayResult r;
   std::optional<Eigen::Vector2d> last_update_m;
   for (const auto& e : log.entries) {
     apply(e, &localization);
     const RobotPose& pose = localization.pose();
+    if (observer) observer(e, pose);
     if (e.kind == LocalizationLogEntry::Kind::update) {
       if (last_update_m && (pose.X_FieldRobot.translation_m - *last_update_m).norm() > kJump_m) ++r.jumps;
       last_update_m = pose.X_FieldRobot.translation_m;

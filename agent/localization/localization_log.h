@@ -17,6 +17,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <optional>
 #include <stdexcept>
@@ -118,7 +119,10 @@ struct ReplayResult {
   double share_above(double m) const;
 };
 
+/// Called after each replayed entry with the estimate it left.
+using ReplayObserver = std::function<void(const LocalizationLogEntry& entry, const RobotPose& pose)>;
+
 /// Replays the log through a fresh FieldLocalization with `params`.
-ReplayResult replay(const LocalizationLog& log, const FieldLocalizationParams& params);
+ReplayResult replay(const LocalizationLog& log, const FieldLocalizationParams& params, const ReplayObserver& observer = {});
 
 }  // namespace agent

@@ -1,7 +1,7 @@
 // Replays localization logs (written by a match with telemetry.localization_logs=true) through
 // the robot's FieldLocalization and prints how the estimate did against the logged truth:
 //   build/bin/localization_replay OUT/localization_*.log [--set key=value ...] [--threads N] [--json FILE]
-//                                 [--stream-suffix S]
+//                                 [--stream-suffix S] [--trace DIR]
 // --set changes the logged localization parameters (keys as under soccer.localization, e.g.
 // circle_weight=3). With the logged parameters the figures are those of the game itself.
 #include "agent/localization/localization_log.h"
@@ -31,6 +31,33 @@ agent::FieldLocalizationParams with_overrides(const agent::FieldLocalizationPara
   return config::read<agent::FieldLocalizationParams>(layers, "");
 }
 
+// One log's replay, with its trace when `trace_dir` is set.
+agent::ReplayResult replay_one(const agent::LocalizationLog& log, const agent::FieldLocalizationParams& params,
+                               const std::string& file, const std::string& trace_dir) {
+  if (trace_dir.empty()) return agent::replay(log, params);
+  const std::filesystem::path trace_file =
+      std::filesystem::path(trace_dir) / (std::filesystem::path(file).stem().string() + ".csv");
+  std::ofstream trace(trace_file);
+  if (!trace) throw agent::LocalizationLogError(trace_file.string() + ": cannot open for writing");
+  trace << "t_s,kind,est_x_m,est_y_m,est_theta_rad,confidence,anchored,line_points,goalposts,marks,true_x_m,true_y_m,"
+           "true_theta_rad\n";
+  trace.precision(6);
+  robots::TimeUs now_us = 0;
+  const agent::ReplayResult r = agent::replay(log, params, [&](const agent::LocalizationLogEntry& e, const agent::RobotPose& p) {
+    using Kind = agent::LocalizationLogEntry::Kind;
+    if (e.kind == Kind::predict) now_us = e.now_us;
+    if (e.kind != Kind::update && e.kind != Kind::truth) return;
+    trace << robots::to_seconds(e.kind == Kind::truth ? e.now_us : now_us) << "," << (e.kind == Kind::truth ? "truth" : "frame")
+          << "," << p.X_FieldRobot.x() << "," << p.X_FieldRobot.y() << "," << p.X_FieldRobot.rotation_rad << ","
+          << p.confidence << "," << p.symmetry_anchored << "," << e.percepts.line_points_m.size() << ","
+          << e.percepts.goalposts.size() << "," << e.percepts.penalty_marks.size();
+    if (e.kind == Kind::truth) trace << "," << e.pose.x() << "," << e.pose.y() << "," << e.pose.rotation_rad << "\n";
+    else trace << ",,,\n";
+  });
+  if (!trace) throw agent::LocalizationLogError(trace_file.string() + ": write failed");
+  return r;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -43,6 +70,9 @@ int main(int argc, char** argv) {
   app.add_option("--set", sets, "key=value: a localization parameter (as under soccer.localization)");
   app.add_option("--threads", threads, "logs replayed at once")->check(CLI::PositiveNumber);
   app.add_option("--json", json_file, "also write the figures as JSON");
+  std::string trace_dir;
+  app.add_option("--trace", trace_dir,
+                 "writes <log>.csv there: the estimate after every camera frame and the truth at the samples");
   std::string stream_suffix;
   app.add_option("--stream-suffix", stream_suffix,
                  "appended to the logged random stream name: the same game with other noise draws (compare "
@@ -64,7 +94,7 @@ int main(int argc, char** argv) {
       std::vector<std::future<agent::ReplayResult>> running;
       const std::size_t end = std::min(files.size(), begin + static_cast<std::size_t>(threads));
       for (std::size_t i = begin; i < end; ++i)
-        running.push_back(std::async(std::launch::async, [&, i] { return agent::replay(logs[i], params[i]); }));
+        running.push_back(std::async(std::launch::async, [&, i] { return replay_one(logs[i], params[i], files[i], trace_dir); }));
       for (std::size_t i = begin; i < end; ++i) figures[i] = {files[i], running[i - begin].get()};
     }
   } catch (const agent::LocalizationLogError& e) {

@@ -44,7 +44,7 @@ TEST(LocalizationReplay, PrintsTheFiguresOfEachLog) {
   const ScratchDir dir;
   write_log(dir / "localization_team1_player1.log");
   const auto [status, text] = run((dir / "localization_team1_player1.log").string() + " --json " + (dir / "r.json").string() +
-                                      " --set particle_count=100 --stream-suffix /b",
+                                      " --set particle_count=100 --stream-suffix /b --trace " + dir.string(),
                                   dir);
   ASSERT_EQ(status, 0) << text;
   EXPECT_NE(text.find("localization_team1_player1.log"), std::string::npos) << text;
@@ -52,6 +52,15 @@ TEST(LocalizationReplay, PrintsTheFiguresOfEachLog) {
   std::stringstream body;
   body << json.rdbuf();
   EXPECT_NE(body.str().find("\"samples\": 5"), std::string::npos) << body.str();
+  // the trace: a row per camera frame and per truth sample
+  std::ifstream trace(dir / "localization_team1_player1.csv");
+  int frames = 0, truths = 0;
+  for (std::string line; std::getline(trace, line);) {
+    frames += line.find(",frame,") != std::string::npos;
+    truths += line.find(",truth,") != std::string::npos;
+  }
+  EXPECT_EQ(frames, 166);
+  EXPECT_EQ(truths, 5);
 }
 
 TEST(LocalizationReplay, BadKeysAndFilesFailNamingThem) {
