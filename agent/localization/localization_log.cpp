@@ -230,6 +230,10 @@ void LocalizationLogWriter::predict(const Pose2& odometry_delta, robots::TimeUs 
 }
 
 void LocalizationLogWriter::update(const VisionPercepts& percepts, const LocalizationContext& context) {
+  // localization ignores a frame it has weighed already (the agent hands the newest frame over
+  // every tick until the next one), and an invalid one: neither changes anything in a replay
+  if (!percepts.valid || percepts.stamp_us == last_update_stamp_us_) return;
+  last_update_stamp_us_ = percepts.stamp_us;
   LocalizationLogEntry e = entry_of(LocalizationLogEntry::Kind::update);
   e.context = context;
   // what localization reads of the frame; robots and the field boundary stay out of the log

@@ -85,6 +85,7 @@ class LocalizationLogWriter {
  private:
   std::filesystem::path file_;
   int max_line_points_;
+  robots::TimeUs last_update_stamp_us_ = -1;
   std::ofstream out_;
   std::string buffer_;
 };
