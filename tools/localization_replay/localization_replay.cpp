@@ -121,8 +121,10 @@ int main(int argc, char** argv) {
                    {"jumps", r.jumps}});
   }
   if (!json_file.empty()) {
-    std::ofstream(json_file) << out.dump(2) << "\n";
-    if (!std::ifstream(json_file)) {
+    std::ofstream json(json_file);
+    json << out.dump(2) << "\n";
+    json.close();
+    if (!json) {
       std::fprintf(stderr, "localization_replay: %s: cannot write\n", json_file.c_str());
       return 2;
     }

@@ -34,6 +34,17 @@ void observe_standing(FieldLocalization* loc, const Pose2& truth, int frames, co
   }
 }
 
+// One frame 30 ms after the last with a single prediction before it; returns its percepts.
+VisionPercepts observe_frame(FieldLocalization* loc, const Pose2& truth, const testing::SyntheticCamera& camera,
+                             robots::Random& random, robots::TimeUs* t_us) {
+  const robots::FieldSpec field;
+  *t_us += 30'000;
+  loc->predict(Pose2(), *t_us);
+  const VisionPercepts v = synthetic_percepts(field, truth, *t_us, random, camera);
+  loc->update(v, {});
+  return v;
+}
+
 TEST(FieldLocalization, ConvergesFromAKnownSpread) {
   const robots::FieldSpec field;
   robots::Random percept_random(3, "percepts");
@@ -291,11 +302,8 @@ TEST(FieldLocalization, HypothesesOffTheTurfLose) {
     loc.reset_to(start, 0.05, 0.02);
     robots::TimeUs t = 0;
     for (int f = 0; f < 10; ++f) {
-      t += 30'000;
-      loc.predict(Pose2(), t);
-      const VisionPercepts v = synthetic_percepts(field, truth, t, percept_random, blind);
+      const VisionPercepts v = observe_frame(&loc, truth, blind, percept_random, &t);
       ASSERT_TRUE(v.line_points_m.empty() && v.goalposts.empty() && v.penalty_marks.empty());
-      loc.update(v, {});
     }
     EXPECT_LT(position_error(loc, truth), 0.3) << "seed " << seed;
   }
@@ -312,13 +320,10 @@ TEST(FieldLocalization, GoalpostsAndPenaltyMarksAloneLocalize) {
   loc.reset_to(start, 0.4, 0.2);
   robots::TimeUs t = 0;
   for (int f = 0; f < 60; ++f) {
-    t += 30'000;
-    loc.predict(Pose2(), t);
-    const VisionPercepts v = synthetic_percepts(field, truth, t, percept_random, no_lines);
+    const VisionPercepts v = observe_frame(&loc, truth, no_lines, percept_random, &t);
     ASSERT_TRUE(v.line_points_m.empty());
     ASSERT_EQ(v.goalposts.size(), 2u);
     ASSERT_EQ(v.penalty_marks.size(), 1u);
-    loc.update(v, {});
   }
   EXPECT_LT(position_error(loc, truth), 0.15);
   EXPECT_LT(heading_error(loc, truth), 0.05);
