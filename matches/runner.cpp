@@ -311,6 +311,13 @@ nlohmann::json run_match(const MatchConfig& match, const RunOptions& options) {
     }
     signals.emplace_back("true_nearest_robot_x_m", nearest_robot_m.x());
     signals.emplace_back("true_nearest_robot_y_m", nearest_robot_m.y());
+    // the highest point where this robot touches another (NaN without contact): feet, legs or arms
+    double contact_z_m = std::nan("");
+    for (const auto& c : gt.robot_contacts)
+      if ((c.robot_a == r || c.robot_b == r) && (std::isnan(contact_z_m) || c.point_m.z() > contact_z_m))
+        contact_z_m = c.point_m.z();
+    signals.emplace_back("true_robot_contact_z_m", contact_z_m);
+    signals.emplace_back("true_touching_ball", g.touching_ball ? 1.0 : 0.0);
     const auto& model = world.robot_model(r);
     for (const char* sole : {"l_sole", "r_sole"}) {
       const auto& frame = model.frames()[model.frame_index(sole)];

@@ -145,23 +145,26 @@ void ForceFieldBehaviour::walk_to_pose(const BehaviourInput& in, const Eigen::Ve
   drive(in, s, heading, out);
 }
 
-bool ForceFieldBehaviour::dribbling(const Pose2& X_FieldRobot, const Eigen::Vector2d& ball_m, double kick_heading_rad) const {
+bool ForceFieldBehaviour::dribbling(const Pose2& X_FieldRobot, const Eigen::Vector2d& ball_m, double kick_heading_rad,
+                                    bool already) const {
   const Eigen::Vector2d ball_robot = X_FieldRobot.to_local(ball_m);
-  return params_.dribble && ball_robot.x() > 0.0 && ball_robot.x() < params_.dribble_max_along_m &&
-         std::abs(ball_robot.y()) < params_.dribble_max_lateral_m &&
-         std::abs(wrap_angle(kick_heading_rad - X_FieldRobot.rotation_rad)) < params_.dribble_heading_tolerance_rad;
+  const double widen = already ? params_.dribble_keep_factor : 1.0;
+  return params_.dribble && ball_robot.x() > 0.0 && ball_robot.x() < widen * params_.dribble_max_along_m &&
+         std::abs(ball_robot.y()) < widen * params_.dribble_max_lateral_m &&
+         std::abs(wrap_angle(kick_heading_rad - X_FieldRobot.rotation_rad)) < widen * params_.dribble_heading_tolerance_rad;
 }
 
 double ForceFieldBehaviour::time_to_ball(const BehaviourInput& in, const Eigen::Vector2d& behind_ball_m,
                                          double kick_heading_rad) const {
   const Pose2& X = in.pose.X_FieldRobot;
   // a dribbling robot is past the behind-ball position but has the ball already
-  if (dribbling(X, in.ball.position_field_m, kick_heading_rad) && in.ball.velocity_field_mps.norm() < 0.5) return 0.0;
+  if (dribbling(X, in.ball.position_field_m, kick_heading_rad, dribbling_) && in.ball.velocity_field_mps.norm() < 0.5)
+    return 0.0;
   return (behind_ball_m - X.translation_m).norm() / params_.limits.max_forward_mps +
          std::abs(wrap_angle(kick_heading_rad - X.rotation_rad)) / params_.limits.max_turn_radps;
 }
 
-void ForceFieldBehaviour::play_striker(const BehaviourInput& in, BehaviourOutput* out) {
+void ForceFieldBehaviour::play_striker(const BehaviourInput& in, bool was_dribbling, BehaviourOutput* out) {
   const Pose2& X = in.pose.X_FieldRobot;
   const Eigen::Vector2d ball = in.ball.position_field_m;
   const Eigen::Vector2d target = kick_target();
@@ -188,7 +191,8 @@ void ForceFieldBehaviour::play_striker(const BehaviourInput& in, BehaviourOutput
   const double ball_heading = angle_of(ball - X.translation_m);
   const double w = ramp(to_behind_m, params_.orientation_near_m, params_.orientation_far_m);
   double heading = kick_heading + w * wrap_angle(ball_heading - kick_heading);
-  if (dribbling(X, ball, kick_heading)) {
+  dribbling_ = dribbling(X, ball, kick_heading, was_dribbling);
+  if (dribbling_) {
     s.goal_m = ball + params_.dribble_lead_m * u;
     s.circle_ball = false;
     s.ball_keep_out_m = 0.0;
@@ -331,6 +335,9 @@ void ForceFieldBehaviour::update(const BehaviourInput& in, BehaviourOutput* out)
               ? ready_role(in.player_number, in.team, in.now_us, params_.roles)
               : choose_role(out->time_to_ball_s, in.player_number, role_, in.team, in.now_us, params_.roles);
   out->role = role_;
+  // only play_striker dribbles; any other branch ends a dribble
+  const bool was_dribbling = dribbling_;
+  dribbling_ = false;
 
   if (in.fallen || game.penalised) return stand(out);
   switch (game.state) {
@@ -347,7 +354,7 @@ void ForceFieldBehaviour::update(const BehaviourInput& in, BehaviourOutput* out)
   if (!in.ball.valid) return search(out);
   if (game.keep_distance) return keep_distance(in, out);
   if (role_ == Role::supporter) return play_supporter(in, out);
-  play_striker(in, out);
+  play_striker(in, was_dribbling, out);
 }
 
 }  // namespace agent

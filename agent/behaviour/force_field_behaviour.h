@@ -88,6 +88,10 @@ struct BehaviourParams {
   double dribble_max_lateral_m = 0.15;  ///< and at most this far to the side
   double dribble_heading_tolerance_rad = 0.35;  ///< heading error towards the target
   double dribble_lead_m = 0.6;          ///< the goal position beyond the ball, along the target line
+  /// A dribbling robot keeps dribbling while the ball stays within the bounds above widened by this
+  /// factor: at the bounds themselves it switched between walking on at full speed and stepping
+  /// back to the behind-ball position every few seconds, and the command's jumps tipped it over.
+  double dribble_keep_factor = 1.5;
   // supporter
   double support_behind_m = 2.0;        ///< behind the ball, towards the own goal (m)
   double support_side_m = 1.5;          ///< to the side of the ball, towards the field's centre line
@@ -150,6 +154,7 @@ struct BehaviourParams {
     v("dribble_max_lateral_m", dribble_max_lateral_m, config::Range{0.0, 1.0});
     v("dribble_heading_tolerance_rad", dribble_heading_tolerance_rad, config::Range{0.0, 3.2});
     v("dribble_lead_m", dribble_lead_m, config::Range{0.0, 3.0});
+    v("dribble_keep_factor", dribble_keep_factor, config::Range{1.0, 5.0});
     v("support_behind_m", support_behind_m, config::Range{0.0, 10.0});
     v("support_side_m", support_side_m, config::Range{0.0, 10.0});
     v("support_ball_keep_out_m", support_ball_keep_out_m, config::Range{0.0, 5.0});
@@ -194,7 +199,7 @@ class ForceFieldBehaviour : public Behaviour {
  private:
   void stand(BehaviourOutput* out) const;
   void walk_to_pose(const BehaviourInput& in, const Eigen::Vector2d& target_m, double heading_rad, BehaviourOutput* out);
-  void play_striker(const BehaviourInput& in, BehaviourOutput* out);
+  void play_striker(const BehaviourInput& in, bool was_dribbling, BehaviourOutput* out);
   void play_supporter(const BehaviourInput& in, BehaviourOutput* out);
   void keep_distance(const BehaviourInput& in, BehaviourOutput* out);
   void search(BehaviourOutput* out) const;
@@ -202,8 +207,9 @@ class ForceFieldBehaviour : public Behaviour {
   void drive(const BehaviourInput& in, const ForceFieldState& state, double heading_rad, BehaviourOutput* out) const;
   void try_kick(const BehaviourInput& in, const Eigen::Vector2d& target_m, BehaviourOutput* out);
   double time_to_ball(const BehaviourInput& in, const Eigen::Vector2d& behind_ball_m, double kick_heading_rad) const;
-  /// Behind the ball, near it and facing along `kick_heading_rad`: walking on dribbles it.
-  bool dribbling(const Pose2& X_FieldRobot, const Eigen::Vector2d& ball_m, double kick_heading_rad) const;
+  /// Behind the ball, near it and facing along `kick_heading_rad`: walking on dribbles it. The
+  /// bounds are wider for a robot that dribbles `already`.
+  bool dribbling(const Pose2& X_FieldRobot, const Eigen::Vector2d& ball_m, double kick_heading_rad, bool already) const;
   std::vector<Eigen::Vector2d> obstacles_of(const BehaviourInput& in) const;
   Eigen::Vector2d kick_target() const;
 
@@ -216,6 +222,8 @@ class ForceFieldBehaviour : public Behaviour {
   /// PLAYING after our kick-off, until our first kick.
   bool kick_off_kick_pending_ = false;
   GameInfo::State last_state_ = GameInfo::State::initial;
+  /// The striker dribbled at its last update.
+  bool dribbling_ = false;
   /// READY: the target the robot stopped at (within the tolerances), until it walks again.
   std::optional<Eigen::Vector2d> positioned_at_m_;
 };

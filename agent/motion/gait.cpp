@@ -153,8 +153,12 @@ void Gait::update(const GaitCommand& command, const KickRequest& kick, const Bal
     active_kick_.reset();
     const Side swing = other_side(support_at(phase_rad_));
     if (pending_kick_ && pending_kick_->foot == swing && mode_ == Mode::walking) {
-      const KickRequest& r = pending_kick_->request;
-      active_kick_ = kick_.plan(swing, r.direction_rad, r.strength, r.ball_m - neutral_foot_m(swing));
+      if (command_.x() >= kick_.params().min_forward_command) {
+        const KickRequest& r = pending_kick_->request;
+        active_kick_ = kick_.plan(swing, r.direction_rad, r.strength, r.ball_m - neutral_foot_m(swing));
+      } else {
+        last_kick_rejected_ = true;
+      }
       pending_kick_.reset();
     }
   }

@@ -87,6 +87,9 @@ struct InWalkKickParams {
   /// Step progress (0..1) at which the kick swings are back at zero: the swing runs from the lift-off
   /// to here, and the rest of the step lets the lagging servos bring the foot back before touch-down.
   double end_progress = 0.72;
+  /// A kick starts only while the walking command's forward part (normalised) is at least this:
+  /// swinging a leg forward while the body walks backward tips it over backwards.
+  double min_forward_command = 0.0;
 
   template <class V>
   void visit(V& v) {
@@ -116,6 +119,7 @@ struct InWalkKickParams {
     v("exchange_margin_m", exchange_margin_m, config::Range{0.0, 1.0});
     v("step_frequency_hz", step_frequency_hz, config::Range{0.0, 5.0});
     v("end_progress", end_progress, config::Range{0.1, 1.0});
+    v("min_forward_command", min_forward_command, config::Range{-1.0, 1.0});
   }
 };
 

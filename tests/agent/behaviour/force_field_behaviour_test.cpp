@@ -180,6 +180,29 @@ TEST(ForceFieldBehaviour, DribblesThroughTheBallOnlyWhenBehindItAndFacingTheTarg
   EXPECT_LT(out.gait.velocity.x(), 0.15);
 }
 
+TEST(ForceFieldBehaviour, ADribbleGoesOnWhileTheBallStaysNearTheBounds) {
+  const robots::FieldSpec field;
+  BehaviourParams no_kicks;
+  no_kicks.kick_max_along_m = 0.0;
+  const Eigen::Vector2d ball(2.0, 0.0);
+  const double beside_m = 1.2 * no_kicks.dribble_max_lateral_m;  // just outside the bounds to start a dribble
+  ForceFieldBehaviour behaviour(field, no_kicks);
+  BehaviourOutput out;
+  behaviour.update(world_at({ball.x() - 0.3, 0.0, 0.0}, ball).input(), &out);
+  ASSERT_EQ(out.activity, BehaviourOutput::Activity::dribble);
+  // the ball wanders to the side and back: the dribble goes on with the walk forward
+  for (double y : {beside_m, -beside_m, beside_m}) {
+    behaviour.update(world_at({ball.x() - 0.3, y, 0.0}, ball).input(), &out);
+    EXPECT_EQ(out.activity, BehaviourOutput::Activity::dribble) << "ball " << -y << " m to the side";
+    EXPECT_GT(out.gait.velocity.x(), 0.3);
+  }
+  // far beyond the bounds the dribble ends, and it does not start again at the same place
+  behaviour.update(world_at({ball.x() - 0.3, 0.4, 0.0}, ball).input(), &out);
+  EXPECT_EQ(out.activity, BehaviourOutput::Activity::approach_ball);
+  behaviour.update(world_at({ball.x() - 0.3, beside_m, 0.0}, ball).input(), &out);
+  EXPECT_EQ(out.activity, BehaviourOutput::Activity::approach_ball);
+}
+
 TEST(ForceFieldBehaviour, KicksInTheFeasibleDirections) {
   const robots::FieldSpec field;
   const double goal_x = field.half_length_m();

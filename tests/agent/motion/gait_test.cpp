@@ -380,5 +380,31 @@ TEST_F(GaitTest, InfeasibleKickIsRejected) {
   EXPECT_FALSE(state.last_kick_rejected);
 }
 
+TEST_F(GaitTest, NoKickWhileWalkingBackward) {
+  // the same request kicks when walking forward and is turned down when walking backward
+  auto kicked = [&](double forward) {
+    Gait gait = make_gait();
+    robots::JointRequest request;
+    GaitState state;
+    KickRequest kick;
+    bool kicking = false;
+    for (int i = 0; i < 400; ++i) {
+      if (i == 250) {
+        kick.sequence = 1;
+        kick.foot = KickRequest::Foot::right;
+        kick.ball_m = Eigen::Vector2d(legs.sole_forward_m, -legs.hip_yaw_y_m) + gait.kick().optimal_ball_position(0.0);
+      }
+      gait.update(walk(forward, 0, 0), kick, BalanceState{}, kTickUs, &request, &state);
+      kicking = kicking || state.kicking;
+    }
+    EXPECT_EQ(state.last_kick_sequence, 1u);
+    EXPECT_EQ(state.last_kick_rejected, !kicking);
+    return kicking;
+  };
+  EXPECT_TRUE(kicked(0.3));
+  EXPECT_TRUE(kicked(0.0));
+  EXPECT_FALSE(kicked(-0.3));
+}
+
 }  // namespace
 }  // namespace agent
