@@ -148,7 +148,8 @@ TEST(SoccerMatch, TelemetryOfASoccerPlayerHasItsMotionSignalsToo) {
   std::string header;
   ASSERT_TRUE(std::getline(csv, header));
   for (const char* column : {"est_x_m", "command_x", "activity", "est_pitch_rad", "plan_step_x_m", "motion_activity",
-                             "true_nearest_robot_x_m", "true_nearest_robot_y_m", "nearest_obstacle_x_m", "obstacles"})
+                             "true_nearest_robot_x_m", "true_nearest_robot_y_m", "nearest_obstacle_x_m", "obstacles",
+                             "true_robot_contact_z_m", "true_touching_ball"})
     EXPECT_NE(("," + header + ",").find(std::string(",") + column + ","), std::string::npos) << column << " in " << header;
   std::vector<std::string> names;
   std::stringstream header_stream(header);
@@ -166,6 +167,9 @@ TEST(SoccerMatch, TelemetryOfASoccerPlayerHasItsMotionSignalsToo) {
     const double nearest_m = std::hypot(values[column_of("true_nearest_robot_x_m")], values[column_of("true_nearest_robot_y_m")]);
     EXPECT_GT(nearest_m, 0.5);
     EXPECT_LT(nearest_m, 15.0);
+    // apart, it touches neither another robot nor the ball in the centre circle
+    EXPECT_TRUE(std::isnan(values[column_of("true_robot_contact_z_m")]));
+    EXPECT_EQ(values[column_of("true_touching_ball")], 0.0);
     ++rows;
   }
   EXPECT_GE(rows, 40) << "a row per control tick";
