@@ -100,6 +100,16 @@ TEST(Runner, SetOverridesTheFile) {
   EXPECT_DOUBLE_EQ(m.teams[1].players[0].pose.x_m, 2.5);
 }
 
+TEST(Runner, EveryShippedMatchFileLoads) {
+  int files = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(fs::path(ADULTSIM_DATA_DIR) / "matches")) {
+    if (entry.path().extension() != ".yaml") continue;
+    EXPECT_NO_THROW(matches::load_match(entry.path(), {})) << entry.path();
+    ++files;
+  }
+  EXPECT_GE(files, 15);
+}
+
 class BadInput : public ::testing::Test {
  protected:
   fs::path write(const std::string& text) {
