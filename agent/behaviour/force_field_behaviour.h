@@ -90,7 +90,7 @@ struct BehaviourParams {
   double dribble_lead_m = 0.6;          ///< the goal position beyond the ball, along the target line
   /// A dribbling robot keeps dribbling while the ball stays within the bounds above widened by this
   /// factor: at the bounds themselves it switched between walking on at full speed and stepping
-  /// back to the behind-ball position every few seconds, and the command's jumps tipped it over.
+  /// back to the behind-ball position every few seconds, each switch a jump of the walking command.
   double dribble_keep_factor = 1.5;
   // supporter
   double support_behind_m = 2.0;        ///< behind the ball, towards the own goal (m)
