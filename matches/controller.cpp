@@ -25,8 +25,18 @@ MotionController::MotionController(const robots::RobotModel& model, const agent:
 robots::JointRequest MotionController::tick(robots::TimeUs now_us, const robots::JointSensorData& joints,
                                             const std::optional<robots::ImuData>& imu) {
   request_ = script_.at(now_us);
+  if (request_.kick.sequence != script_kick_sequence_) {
+    script_kick_sequence_ = request_.kick.sequence;
+    request_kick(request_.kick);
+  }
   request_.kick = kick_;
   return motion_->update(now_us, joints, imu, request_);
+}
+
+void MotionController::request_kick(const agent::KickRequest& kick) {
+  const std::uint32_t sequence = kick_.sequence + 1;
+  kick_ = kick;
+  kick_.sequence = sequence;
 }
 
 void MotionController::restart() {

@@ -70,8 +70,9 @@ class MotionController : public RobotController {
   void restart() override;
   void telemetry(std::vector<std::pair<std::string, double>>* signals) const override;
   std::optional<Eigen::Vector3d> commanded_velocity() const override;
-  /// A kick request from a scenario; it rides on the script's requests from the next tick on.
-  void request_kick(const agent::KickRequest& kick) { kick_ = kick; }
+  /// A kick request from a scenario; it rides on the script's requests from the next tick on
+  /// (as does a kick of the script's own; the newer of the two is in force).
+  void request_kick(const agent::KickRequest& kick);
 
  private:
   const robots::RobotModel& model_;
@@ -82,6 +83,7 @@ class MotionController : public RobotController {
   ScriptPlayer script_;
   agent::MotionRequest request_;
   agent::KickRequest kick_;
+  std::uint32_t script_kick_sequence_ = 0;
 };
 
 /// The controller a player's configuration asks for; `seed` and `name` seed its randomness.

@@ -4,11 +4,22 @@ namespace matches {
 
 agent::MotionRequest ScriptPlayer::at(robots::TimeUs now_us) {
   agent::MotionRequest request;
+  std::size_t reached = 0;
   for (const auto& step : script_.steps) {
     if (robots::from_seconds(step.at_s) > now_us) break;
     request.gait.walk = step.walk;
     request.gait.velocity = step.velocity;
+    ++reached;
   }
+  for (; kicked_steps_ < reached; ++kicked_steps_) {
+    const ScriptStep& step = script_.steps[kicked_steps_];
+    if (!step.kick) continue;
+    ++kick_.sequence;
+    kick_.direction_rad = step.kick_direction_rad;
+    kick_.strength = step.kick_strength;
+    kick_.ball_m = step.kick_ball_m;
+  }
+  request.kick = kick_;
   const RandomCommands& r = script_.random;
   if (r.enabled && now_us >= robots::from_seconds(r.start_s)) {
     if (next_random_us_ < 0 || now_us >= next_random_us_) {

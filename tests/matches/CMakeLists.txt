@@ -28,3 +28,7 @@ adultsim_test(matches_getup_trials_test
 adultsim_test(matches_robot_stats_test
   SOURCES robot_stats_test.cpp
   LIBS matches)
+
+adultsim_test(matches_motion_script_test
+  SOURCES motion_script_test.cpp
+  LIBS matches)

@@ -11,6 +11,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -368,6 +369,41 @@ TEST(KickTrials, KickingWhileWalkingFastAndTurningDoesNotTipTheRobotOver) {
   EXPECT_GE(r["kicked"].get<int>(), 6);
   EXPECT_EQ(r["fell"], 0);
   EXPECT_EQ(r["falls_between_trials"], 0);
+}
+
+TEST(MotionScript, AScriptedKickIsKickedInWalkAtItsTime) {
+  const ScratchDir out("script_kick");
+  const fs::path file = out / "script_kick.yaml";
+  std::ofstream(file) << "name: script_kick\nduration_s: 5.0\nball:\n  position: {x_m: 4.0, y_m: 4.0}\n"
+                         "telemetry: {enabled: true, robot: 0}\n"
+                         "teams:\n  - number: 1\n    colour: blue\n    players:\n      - number: 1\n"
+                         "        controller: motion\n        pose: {x_m: 0.0, y_m: 0.0, yaw_rad: 0.0}\n"
+                         "        script:\n          steps:\n"
+                         "            - {at_s: 0.5, walk: true, velocity: [0.0, 0.0, 0.0]}\n"
+                         "            - {at_s: 3.0, walk: true, velocity: [0.1, 0.0, 0.0], kick: true, "
+                         "kick_direction_rad: 0.0, kick_strength: 1.0, kick_ball_m: [0.25, 0.09]}\n"
+                         "  - number: 2\n    colour: red\n    players: []\n";
+  const nlohmann::json r = run(file, {}, out);
+  EXPECT_EQ(r["robots"][0]["falls"], 0);
+  std::ifstream csv(out / "telemetry.csv");
+  std::string header;
+  std::getline(csv, header);
+  std::vector<std::string> names;
+  for (std::stringstream h(header); std::getline(h, names.emplace_back(), ',');) {}
+  const auto column = [&](const std::string& name) {
+    return static_cast<std::size_t>(std::find(names.begin(), names.end(), name) - names.begin());
+  };
+  const std::size_t t_col = column("t_s"), kicking_col = column("kicking");
+  ASSERT_LT(kicking_col, names.size() - 1);
+  double first_kicking_s = -1.0;
+  for (std::string line; std::getline(csv, line);) {
+    std::vector<std::string> cells;
+    for (std::stringstream l(line); std::getline(l, cells.emplace_back(), ',');) {}
+    if (first_kicking_s < 0.0 && std::stod(cells[kicking_col]) > 0.5) first_kicking_s = std::stod(cells[t_col]);
+  }
+  // the kick waits for the next step of the foot that kicks, then swings within that step
+  EXPECT_GE(first_kicking_s, 3.0);
+  EXPECT_LT(first_kicking_s, 4.0);
 }
 
 TEST(KickTrials, NeedTheRobotSoftware) {
