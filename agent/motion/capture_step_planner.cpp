@@ -18,6 +18,8 @@ CaptureStepPlanner::CaptureStepPlanner(const CaptureStepParams& params) : params
     throw config::Error("capture step: min_step_frequency_hz exceeds max_step_frequency_hz");
   if (params.min_foot_distance_m > params.max_foot_distance_m)
     throw config::Error("capture step: min_foot_distance_m exceeds max_foot_distance_m");
+  if (!(params.moderate_command_norm < params.full_command_norm))
+    throw config::Error("capture step: need moderate_command_norm < full_command_norm");
 }
 
 double CaptureStepPlanner::omega() const { return std::sqrt(params_.c_per_s2); }
@@ -176,7 +178,7 @@ StepPlan CaptureStepPlanner::plan(const BalanceState& balance, Side support, dou
 
   const StepPlan open_loop = nominal(command, support, step_progress);
   // a robot on its heels or toes gets the whole sagittal correction
-  double k_x = params_.sagittal_placement_gain;
+  double k_x = sagittal_gain(command);
   if (params_.heel_pitch_rad > 0.0) {
     const double beyond = std::clamp(std::abs(balance.trunk_pitch_rad) / params_.heel_pitch_rad - 1.0, 0.0, 1.0);
     k_x += beyond * (1.0 - k_x);
@@ -194,6 +196,15 @@ StepPlan CaptureStepPlanner::plan(const BalanceState& balance, Side support, dou
   plan.end_com_velocity_mps = Eigen::Vector2d(x_end.v_mps, s * eta_end.v_mps);
   last_plan_ = plan;
   return plan;
+}
+
+double CaptureStepPlanner::sagittal_gain(const Eigen::Vector3d& command) const {
+  const double full = params_.sagittal_placement_gain;
+  const double norm = command.cwiseMax(-1.0).cwiseMin(1.0).norm();
+  const double moderate = std::clamp((params_.full_command_norm - norm) /
+                                         (params_.full_command_norm - params_.moderate_command_norm), 0.0, 1.0) *
+                          std::clamp(1.0 + command.x() / 0.1, 0.0, 1.0);
+  return full + moderate * (params_.moderate_sagittal_gain - full);
 }
 
 std::optional<double> CaptureStepPlanner::latest_exchange_time_s(const Eigen::Vector3d& command, Side support,

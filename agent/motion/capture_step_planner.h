@@ -69,6 +69,16 @@ struct CaptureStepParams {
   double sagittal_placement_gain = 0.3;
   double lateral_placement_gain = 0.3;
   double timing_gain = 0.5;
+  /// The sagittal share at moderate commands (normalised Euclidean norm up to
+  /// `moderate_command_norm`, what the soccer behaviour sends), falling linearly to
+  /// `sagittal_placement_gain` at `full_command_norm` (GaitParams::max_command_norm), and back
+  /// to it when walking backward (over forward commands 0 to -0.1). The LIP was fitted stepping in place; its steady error grows
+  /// with speed, so at full command more correction only shortens the steps (forward 0.45 ->
+  /// 0.39 m/s with 0.5 throughout, and backward walking fell), while in games, where commands
+  /// change all the time, 0.5 halved the falls (1v1_oracle seeds 1-8: docs/gait.md).
+  double moderate_sagittal_gain = 0.5;
+  double moderate_command_norm = 0.6;
+  double full_command_norm = 0.8;
   /// Trunk pitch (rad, either way) beyond which the sagittal step location gets more of the
   /// correction, all of it at twice this pitch. The parallel legs tilt the feet with the trunk,
   /// so such a robot stands on its heels (or toes), where the LIP's flat-foot ZMP range no
@@ -107,6 +117,9 @@ struct CaptureStepParams {
     v("sagittal_placement_gain", sagittal_placement_gain, config::Range{0.0, 1.0});
     v("lateral_placement_gain", lateral_placement_gain, config::Range{0.0, 1.0});
     v("timing_gain", timing_gain, config::Range{0.0, 1.0});
+    v("moderate_sagittal_gain", moderate_sagittal_gain, config::Range{0.0, 1.0});
+    v("moderate_command_norm", moderate_command_norm, config::Range{0.0, 1.8});
+    v("full_command_norm", full_command_norm, config::Range{0.01, 1.8});
     v("heel_pitch_rad", heel_pitch_rad, config::Range{0.0, 1.0});
     v("forward_efficiency", forward_efficiency, config::Range{0.01, 2.0});
     v("backward_efficiency", backward_efficiency, config::Range{0.01, 2.0});
@@ -152,6 +165,10 @@ class CaptureStepPlanner {
   Eigen::Vector3d normalised_command(const Eigen::Vector3d& velocity) const;
 
   const CaptureStepParams& params() const { return params_; }
+  /// Share of the sagittal step-location correction the plan applies for `command` (before the
+  /// heel rule): CaptureStepParams::moderate_sagittal_gain at moderate forward, sideways or
+  /// turning commands, sagittal_placement_gain at full command and walking backward.
+  double sagittal_gain(const Eigen::Vector3d& command) const;
 
  private:
   double exchange_location(const Eigen::Vector3d& command, Side support) const;

@@ -33,7 +33,7 @@ CaptureStepParams textbook() {
   params.max_exchange_m = 0.11;
   params.min_step_frequency_hz = 1.2;
   params.max_step_frequency_hz = 2.4;
-  params.sagittal_placement_gain = params.lateral_placement_gain = 1.0;
+  params.sagittal_placement_gain = params.moderate_sagittal_gain = params.lateral_placement_gain = 1.0;
   params.timing_gain = 1.0;
   params.forward_efficiency = params.backward_efficiency = params.lateral_efficiency = params.turn_efficiency = 1.0;
   return params;
@@ -183,7 +183,7 @@ TEST(CaptureStepPlanner, GainsApplyThatShareOfTheCorrectionPerAxis) {
   auto plan_with = [&](double sagittal_gain, double lateral_gain, double timing_gain) {
     CaptureStepParams params = textbook();
     params.max_step_frequency_hz = 10.0;  // unclamped, so that the shares are exact
-    params.sagittal_placement_gain = sagittal_gain;
+    params.sagittal_placement_gain = params.moderate_sagittal_gain = sagittal_gain;
     params.lateral_placement_gain = lateral_gain;
     params.timing_gain = timing_gain;
     CaptureStepPlanner planner(params);
@@ -213,7 +213,7 @@ TEST(CaptureStepPlanner, ARobotOnItsHeelsGetsTheWholeSagittalCorrection) {
   const Eigen::Vector3d command(0.3, 0, 0);
   auto plan_at_pitch = [&](double sagittal_gain, double trunk_pitch_rad) {
     CaptureStepParams params = textbook();
-    params.sagittal_placement_gain = sagittal_gain;
+    params.sagittal_placement_gain = params.moderate_sagittal_gain = sagittal_gain;
     params.lateral_placement_gain = 0.3;
     params.heel_pitch_rad = 0.05;
     CaptureStepPlanner planner(params);
@@ -262,6 +262,39 @@ TEST(CaptureStepPlanner, SpeedsScaleWithTheMeasuredEfficiencies) {
   EXPECT_NEAR(planner.speed_mps({0, 0, 0.7}).z(), 0.4 * model.speed_mps({0, 0, 0.7}).z(), 1e-12);
   for (const Eigen::Vector3d& g : {Eigen::Vector3d(-0.6, 0.2, -0.4), Eigen::Vector3d(0.9, -0.7, 0.1)})
     EXPECT_LT((planner.normalised_command(planner.speed_mps(g)) - g).norm(), 1e-9);
+}
+
+TEST(CaptureStepPlanner, ModerateCommandsGetMoreOfTheSagittalCorrection) {
+  CaptureStepParams params = textbook();
+  params.sagittal_placement_gain = 0.3;
+  params.moderate_sagittal_gain = 0.5;
+  params.moderate_command_norm = 0.6;
+  params.full_command_norm = 0.8;
+  const CaptureStepPlanner planner(params);
+  EXPECT_DOUBLE_EQ(planner.sagittal_gain({0.0, 0.0, 0.0}), 0.5);
+  EXPECT_DOUBLE_EQ(planner.sagittal_gain({0.36, 0.48, 0.0}), 0.5);  // norm 0.6
+  EXPECT_NEAR(planner.sagittal_gain({0.7, 0.0, 0.0}), 0.4, 1e-12);
+  EXPECT_DOUBLE_EQ(planner.sagittal_gain({0.8, 0.0, 0.0}), 0.3);
+  EXPECT_DOUBLE_EQ(planner.sagittal_gain({0.0, 0.0, 1.0}), 0.3);
+  // walking backward keeps the partial share: more correction there collapsed backward walking
+  EXPECT_NEAR(planner.sagittal_gain({-0.05, 0.3, 0.0}), 0.4, 1e-12);
+  EXPECT_DOUBLE_EQ(planner.sagittal_gain({-0.4, 0.0, 0.0}), 0.3);
+
+  // the plan applies that share: leaning back at a moderate command it steps shorter than at
+  // the same disturbance with the full-command share
+  auto step_x = [&](double moderate_gain) {
+    CaptureStepParams p = params;
+    p.moderate_sagittal_gain = moderate_gain;
+    CaptureStepPlanner planner(p);
+    const Eigen::Vector3d command(0.3, 0, 0);
+    BalanceState b = on_cycle(planner, command, Side::left, 0.3, p.latency_s);
+    b.com_m.x() -= 0.05;
+    return planner.plan(b, Side::left, 0.3, command, 0.01).foot_step.x();
+  };
+  EXPECT_LT(step_x(0.5), step_x(0.3) - 0.002);
+
+  params.moderate_command_norm = 0.8;
+  EXPECT_THROW(CaptureStepPlanner{params}, config::Error);
 }
 
 TEST(CaptureStepPlanner, InconsistentParametersAreRejected) {
