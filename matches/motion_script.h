@@ -12,7 +12,7 @@ namespace matches {
 
 /// From `at_s` on: walk (or stand) with the normalised command `velocity` (forward, left, turn);
 /// with `kick`, also request one in-walk kick at `at_s`, as a behaviour would (so that a game's
-/// requests before a fall can be played to a lone robot: tools/replay_requests.py).
+/// requests before a fall can be played to a lone robot: tools/gait/replay_requests.py).
 struct ScriptStep {
   double at_s = 0.0;
   bool walk = true;

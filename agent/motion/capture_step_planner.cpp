@@ -9,6 +9,9 @@ namespace {
 
 double clamp_abs(double value, double limit) { return std::clamp(value, -limit, limit); }
 
+// the moderate sagittal gain fades out over this much backward command
+constexpr double kBackwardBlendCommand = 0.1;
+
 }  // namespace
 
 CaptureStepPlanner::CaptureStepPlanner(const CaptureStepParams& params) : params_(params) {
@@ -203,7 +206,7 @@ double CaptureStepPlanner::sagittal_gain(const Eigen::Vector3d& command) const {
   const double norm = command.cwiseMax(-1.0).cwiseMin(1.0).norm();
   const double moderate = std::clamp((params_.full_command_norm - norm) /
                                          (params_.full_command_norm - params_.moderate_command_norm), 0.0, 1.0) *
-                          std::clamp(1.0 + command.x() / 0.1, 0.0, 1.0);
+                          std::clamp(1.0 + command.x() / kBackwardBlendCommand, 0.0, 1.0);
   return full + moderate * (params_.moderate_sagittal_gain - full);
 }
 

@@ -72,10 +72,10 @@ struct CaptureStepParams {
   /// The sagittal share at moderate commands (normalised Euclidean norm up to
   /// `moderate_command_norm`, what the soccer behaviour sends), falling linearly to
   /// `sagittal_placement_gain` at `full_command_norm` (GaitParams::max_command_norm), and back
-  /// to it when walking backward (over forward commands 0 to -0.1). The LIP was fitted stepping in place; its steady error grows
-  /// with speed, so at full command more correction only shortens the steps (forward 0.45 ->
-  /// 0.39 m/s with 0.5 throughout, and backward walking fell), while in games, where commands
-  /// change all the time, 0.5 halved the falls (1v1_oracle seeds 1-8: docs/gait.md).
+  /// to it when walking backward (over forward commands 0 to -0.1). At full command more
+  /// correction only shortens the steps (forward 0.45 -> 0.39 m/s with 0.5 throughout, and
+  /// backward walking fell), while in 1v1 games, where commands change all the time, 0.5 at
+  /// moderate commands cut the falls from 2.81 to 1.56 per robot (seeds 1-8: docs/gait.md).
   double moderate_sagittal_gain = 0.5;
   double moderate_command_norm = 0.6;
   double full_command_norm = 0.8;

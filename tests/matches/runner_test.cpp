@@ -4,6 +4,7 @@
 
 #include "referee/protocol/game_control_data.h"
 #include "tests/support/scratch_dir.h"
+#include "tests/support/telemetry_csv.h"
 
 #include <arpa/inet.h>
 #include <gtest/gtest.h>
@@ -11,13 +12,13 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
-#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
 using adultsim::test::ScratchDir;
+using adultsim::test::TelemetryCsv;
 
 namespace {
 
@@ -385,22 +386,11 @@ TEST(MotionScript, AScriptedKickIsKickedInWalkAtItsTime) {
                          "  - number: 2\n    colour: red\n    players: []\n";
   const nlohmann::json r = run(file, {}, out);
   EXPECT_EQ(r["robots"][0]["falls"], 0);
-  std::ifstream csv(out / "telemetry.csv");
-  std::string header;
-  std::getline(csv, header);
-  std::vector<std::string> names;
-  for (std::stringstream h(header); std::getline(h, names.emplace_back(), ',');) {}
-  const auto column = [&](const std::string& name) {
-    return static_cast<std::size_t>(std::find(names.begin(), names.end(), name) - names.begin());
-  };
-  const std::size_t t_col = column("t_s"), kicking_col = column("kicking");
-  ASSERT_LT(kicking_col, names.size() - 1);
+  const TelemetryCsv csv = TelemetryCsv::read(out / "telemetry.csv");
+  const std::size_t t_col = csv.column("t_s"), kicking_col = csv.column("kicking");
   double first_kicking_s = -1.0;
-  for (std::string line; std::getline(csv, line);) {
-    std::vector<std::string> cells;
-    for (std::stringstream l(line); std::getline(l, cells.emplace_back(), ',');) {}
-    if (first_kicking_s < 0.0 && std::stod(cells[kicking_col]) > 0.5) first_kicking_s = std::stod(cells[t_col]);
-  }
+  for (const auto& row : csv.rows)
+    if (first_kicking_s < 0.0 && row[kicking_col] > 0.5) first_kicking_s = row[t_col];
   // the kick waits for the next step of the foot that kicks, then swings within that step
   EXPECT_GE(first_kicking_s, 3.0);
   EXPECT_LT(first_kicking_s, 4.0);

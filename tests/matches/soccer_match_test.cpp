@@ -4,6 +4,7 @@
 #include "matches/runner.h"
 #include "robots/model/robot_model.h"
 #include "tests/support/scratch_dir.h"
+#include "tests/support/telemetry_csv.h"
 
 #include <gtest/gtest.h>
 
@@ -16,6 +17,7 @@
 #include <vector>
 
 using adultsim::test::ScratchDir;
+using adultsim::test::TelemetryCsv;
 
 namespace {
 
@@ -144,32 +146,23 @@ TEST(SoccerMatch, TelemetryOfASoccerPlayerHasItsMotionSignalsToo) {
   o.duration_s = 0.5;
   o.set = {"telemetry.enabled=true", "telemetry.robot=1"};
   run(kVsBaseline, o, out);
-  std::ifstream csv(out / "telemetry.csv");
-  std::string header;
-  ASSERT_TRUE(std::getline(csv, header));
+  const TelemetryCsv csv = TelemetryCsv::read(out / "telemetry.csv");
   for (const char* column : {"est_x_m", "command_x", "activity", "est_pitch_rad", "plan_step_x_m", "motion_activity",
                              "true_nearest_robot_x_m", "true_nearest_robot_y_m", "nearest_obstacle_x_m", "obstacles",
-                             "true_robot_contact_z_m", "true_touching_ball"})
-    EXPECT_NE(("," + header + ",").find(std::string(",") + column + ","), std::string::npos) << column << " in " << header;
-  std::vector<std::string> names;
-  std::stringstream header_stream(header);
-  for (std::string name; std::getline(header_stream, name, ',');) names.push_back(name);
-  const auto column_of = [&](const std::string& name) {
-    return static_cast<std::size_t>(std::find(names.begin(), names.end(), name) - names.begin());
-  };
+                             "true_robot_contact_z_m", "true_touching_ball", "kick_request", "kick_direction_rad"})
+    EXPECT_NO_THROW(csv.column(column)) << column;
+  const std::size_t nearest_x = csv.column("true_nearest_robot_x_m"), nearest_y = csv.column("true_nearest_robot_y_m");
+  const std::size_t contact_z = csv.column("true_robot_contact_z_m"), touching = csv.column("true_touching_ball");
   int rows = 0;
-  for (std::string line; std::getline(csv, line);) {
-    std::vector<double> values;
-    std::stringstream line_stream(line);
-    for (std::string value; std::getline(line_stream, value, ',');) values.push_back(std::stod(value));
-    ASSERT_EQ(values.size(), names.size());
+  for (const auto& values : csv.rows) {
+    ASSERT_EQ(values.size(), csv.names.size());
     // the robots stand apart on the touch lines: the nearest is a real robot, not the robot itself
-    const double nearest_m = std::hypot(values[column_of("true_nearest_robot_x_m")], values[column_of("true_nearest_robot_y_m")]);
+    const double nearest_m = std::hypot(values[nearest_x], values[nearest_y]);
     EXPECT_GT(nearest_m, 0.5);
     EXPECT_LT(nearest_m, 15.0);
     // apart, it touches neither another robot nor the ball in the centre circle
-    EXPECT_TRUE(std::isnan(values[column_of("true_robot_contact_z_m")]));
-    EXPECT_EQ(values[column_of("true_touching_ball")], 0.0);
+    EXPECT_TRUE(std::isnan(values[contact_z]));
+    EXPECT_EQ(values[touching], 0.0);
     ++rows;
   }
   EXPECT_GE(rows, 40) << "a row per control tick";
