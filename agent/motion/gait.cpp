@@ -164,6 +164,11 @@ void Gait::update(const GaitCommand& command, const KickRequest& kick, const Bal
   }
 
   GaitPatternPose pose = gait_pattern(params_, legs_, phase_rad_, step_size_, command_, blend_);
+  if (closed_loop && params_.tilt_compensation_gain > 0.0) {
+    const double pitch = balance.trunk_pitch_rad;
+    const double excess = std::copysign(std::max(std::abs(pitch) - params_.tilt_compensation_deadband_rad, 0.0), pitch);
+    for (AbstractLegPose& leg : pose.leg) leg.leg_angle_rad.y() -= params_.tilt_compensation_gain * excess;
+  }
   write_joints(pose, request);
   if (active_kick_) {
     // the kick offset is Cartesian: forward kinematics of the CPG leg, offset, inverse kinematics

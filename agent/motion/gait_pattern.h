@@ -84,6 +84,12 @@ struct GaitParams {
   double stiffness = 1.0;
   /// Stiffness of the swing leg at mid-swing (0..1); it returns to `stiffness` for the landing.
   double swing_stiffness = 1.0;
+  /// The walking gait takes this share of the trunk pitch beyond `tilt_compensation_deadband_rad`
+  /// (either way) out of both legs' pitch: the leg angles are relative to the trunk, so a trunk
+  /// pitched back carries the swing foot forward (a backward catch step falls short) and keeps
+  /// the support foot ahead of the CoM. Below the deadband the gait's own lean stays.
+  double tilt_compensation_gain = 0.5;
+  double tilt_compensation_deadband_rad = 0.06;
 
   template <class V>
   void visit(V& v) {
@@ -117,6 +123,8 @@ struct GaitParams {
     v("stop_command_threshold", stop_command_threshold, config::Range{0.0, 1.0});
     v("stiffness", stiffness, config::Range{0.0, 1.0});
     v("swing_stiffness", swing_stiffness, config::Range{0.0, 1.0});
+    v("tilt_compensation_gain", tilt_compensation_gain, config::Range{0.0, 1.0});
+    v("tilt_compensation_deadband_rad", tilt_compensation_deadband_rad, config::Range{0.0, 1.0});
   }
 };
 

@@ -406,5 +406,47 @@ TEST_F(GaitTest, NoKickWhileWalkingBackward) {
   EXPECT_FALSE(kicked(-0.3));
 }
 
+TEST_F(GaitTest, TrunkPitchBeyondTheDeadbandIsTakenOutOfBothLegs) {
+  GaitParams params;
+  params.tilt_compensation_gain = 0.5;
+  params.tilt_compensation_deadband_rad = 0.06;
+  CaptureStepParams cs;
+  cs.latency_s = 0.0;
+  cs.heel_pitch_rad = 0.0;  // the plan must not see the pitch: only the legs should
+  // leg pitch (abstract, positive swings the foot back) of both legs after 300 ticks of walking,
+  // the last one with the given trunk pitch
+  auto leg_pitch = [&](double last_pitch_rad) {
+    Gait gait(params, cs, InWalkKickParams{}, legs, layout);
+    robots::JointRequest request;
+    GaitState state;
+    gait.update(walk(0.3, 0, 0), KickRequest{}, BalanceState{}, kTickUs, &request, &state);
+    for (int i = 0; i < 300; ++i) {
+      const auto s = gait.planner().cycle_state(state.filtered_command, state.support, state.step_progress);
+      BalanceState balance;
+      balance.valid = true;
+      balance.support = state.support;
+      balance.com_m = Eigen::Vector2d(s.sagittal.x_m, s.lateral.x_m);
+      balance.com_velocity_mps = Eigen::Vector2d(s.sagittal.v_mps, s.lateral.v_mps);
+      balance.trunk_pitch_rad = i == 299 ? last_pitch_rad : 0.0;
+      gait.update(walk(0.3, 0, 0), KickRequest{}, balance, kTickUs, &request, &state);
+    }
+    EXPECT_TRUE(state.plan.closed_loop);
+    return Eigen::Vector2d(joints_to_abstract(leg(request, Side::left)).leg_angle_rad.y(),
+                           joints_to_abstract(leg(request, Side::right)).leg_angle_rad.y());
+  };
+  const Eigen::Vector2d upright = leg_pitch(0.0);
+  // within the deadband the gait's own lean stays
+  EXPECT_NEAR((leg_pitch(-0.05) - upright).norm(), 0.0, 1e-9);
+  EXPECT_NEAR((leg_pitch(0.05) - upright).norm(), 0.0, 1e-9);
+  // pitched back 0.16 rad: both feet swing back by half of the 0.10 rad beyond it, and forward
+  // when pitched forward
+  const Eigen::Vector2d back = leg_pitch(-0.16) - upright;
+  EXPECT_NEAR(back.x(), 0.05, 1e-6);
+  EXPECT_NEAR(back.y(), 0.05, 1e-6);
+  const Eigen::Vector2d forward = leg_pitch(0.16) - upright;
+  EXPECT_NEAR(forward.x(), -0.05, 1e-6);
+  EXPECT_NEAR(forward.y(), -0.05, 1e-6);
+}
+
 }  // namespace
 }  // namespace agent
