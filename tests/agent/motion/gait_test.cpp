@@ -39,6 +39,17 @@ class GaitTest : public ::testing::Test {
     return j;
   }
 
+  // a perfect estimator of the model's limit cycle at the gait's own phase
+  static BalanceState on_the_cycle(const Gait& gait, const GaitState& state) {
+    const auto s = gait.planner().cycle_state(state.filtered_command, state.support, state.step_progress);
+    BalanceState balance;
+    balance.valid = true;
+    balance.support = state.support;
+    balance.com_m = Eigen::Vector2d(s.sagittal.x_m, s.lateral.x_m);
+    balance.com_velocity_mps = Eigen::Vector2d(s.sagittal.v_mps, s.lateral.v_mps);
+    return balance;
+  }
+
   JointLayout layout;
   LegGeometry legs;
 };
@@ -270,14 +281,7 @@ TEST_F(GaitTest, CaptureStepsOnTheLimitCycleKeepTheNominalTiming) {
   gait.update(walk(0.5, 0, 0), KickRequest{}, BalanceState{}, kTickUs, &request, &state);
   int closed = 0;
   for (int i = 0; i < 400; ++i) {
-    // a perfect estimator of the model's limit cycle at the gait's own phase
-    const auto s = gait.planner().cycle_state(state.filtered_command, state.support, state.step_progress);
-    BalanceState balance;
-    balance.valid = true;
-    balance.support = state.support;
-    balance.com_m = Eigen::Vector2d(s.sagittal.x_m, s.lateral.x_m);
-    balance.com_velocity_mps = Eigen::Vector2d(s.sagittal.v_mps, s.lateral.v_mps);
-    gait.update(walk(0.5, 0, 0), KickRequest{}, balance, kTickUs, &request, &state);
+    gait.update(walk(0.5, 0, 0), KickRequest{}, on_the_cycle(gait, state), kTickUs, &request, &state);
     // once the command has ramped up and a step has passed, the plan is the nominal one
     if (!state.plan.closed_loop || i < 200) continue;
     ++closed;
@@ -421,12 +425,7 @@ TEST_F(GaitTest, TrunkPitchBeyondTheDeadbandIsTakenOutOfBothLegs) {
     GaitState state;
     gait.update(walk(0.3, 0, 0), KickRequest{}, BalanceState{}, kTickUs, &request, &state);
     for (int i = 0; i < 300; ++i) {
-      const auto s = gait.planner().cycle_state(state.filtered_command, state.support, state.step_progress);
-      BalanceState balance;
-      balance.valid = true;
-      balance.support = state.support;
-      balance.com_m = Eigen::Vector2d(s.sagittal.x_m, s.lateral.x_m);
-      balance.com_velocity_mps = Eigen::Vector2d(s.sagittal.v_mps, s.lateral.v_mps);
+      BalanceState balance = on_the_cycle(gait, state);
       balance.trunk_pitch_rad = i == 299 ? last_pitch_rad : 0.0;
       gait.update(walk(0.3, 0, 0), KickRequest{}, balance, kTickUs, &request, &state);
     }
