@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -45,6 +46,23 @@ std::vector<double> field_boundary_rows(const SegmentMap& map, const Segmentatio
 /// The boundary as points (column centre, boundary row), left to right, for columns that see
 /// field.
 std::vector<Eigen::Vector2d> field_boundary_points(const SegmentMap& map, const SegmentationParams& params);
+
+/// The field's own edge under a field boundary given as points left to right (x increasing,
+/// y down) in a pinhole (undistorted) image: the projection of a convex region's rim is a convex
+/// function of x, and what stands on the field only pushes the boundary down, so the edge is the
+/// greatest convex minorant of the points. Returns its y at each point.
+std::vector<double> convex_edge(const std::vector<Eigen::Vector2d>& points);
+
+/// The lowest run of background cells in one column.
+struct ColumnRun {
+  int top = -1;     ///< first row of the run; -1: no run
+  int bottom = -1;  ///< one past its last row: the map's height when it reaches the bottom edge
+};
+
+/// Per column, the lowest run of at least `min_run` background cells at or below `from_row[x]`
+/// (cells; rounded down), e.g. the field's edge: what stands on the field, or hides it up to
+/// the bottom of the image.
+std::vector<ColumnRun> lowest_background_runs(const SegmentMap& map, const std::vector<double>& from_row, int min_run);
 
 /// Centres of the line cells below the field boundary (lines beyond it are not on the field),
 /// row-major, every `line_stride`-th.

@@ -1,5 +1,6 @@
 #include "agent/vision/vision.h"
 
+#include <algorithm>
 #include <optional>
 #include <utility>
 
@@ -64,6 +65,9 @@ VisionPercepts Vision::percepts_from(NetworkOutput output, robots::TimeUs stamp_
     debug_.boundary_px.push_back(uv);
     if (const auto ground = on_ground(uv, 0.0)) percepts.field_boundary_m.push_back(*ground);
   }
+  debug_.field_robots.clear();
+  debug_.field_edge_rows.clear();
+  if (params_.field_obstacles.enabled) add_field_robots(net, X_RobotCamera, &percepts);
   debug_.line_px.clear();
   for (const Eigen::Vector2d& cell : line_points(net.segments, params_.segmentation)) {
     const Eigen::Vector2d uv = to_pixels(cell, sx, sy);
@@ -71,6 +75,99 @@ VisionPercepts Vision::percepts_from(NetworkOutput output, robots::TimeUs stamp_
     if (const auto ground = on_ground(uv, 0.0)) percepts.line_points_m.push_back(*ground);
   }
   return percepts;
+}
+
+void Vision::add_field_robots(const NetworkOutput& net, const Eigen::Isometry3d& X_RobotCamera,
+                              VisionPercepts* percepts) {
+  const FieldObstacleParams& p = params_.field_obstacles;
+  const double sx = network_.pixels_per_cell_x(), sy = network_.pixels_per_cell_y();
+  const double f = camera_.focal_px();
+  const Eigen::Vector2d centre_px(camera_.cx_px(), camera_.cy_px());
+  // the field's edge: the boundary undistorted, its convex minorant, distorted back; a column
+  // without field between columns with field is hidden down to the image's bottom
+  const std::vector<double> rows = field_boundary_rows(net.segments, params_.segmentation);
+  int first = -1, last = -1;
+  for (int x = 0; x < net.width_cells; ++x)
+    if (rows[x] < net.height_cells) {
+      if (first < 0) first = x;
+      last = x;
+    }
+  std::vector<double>& edge_rows = debug_.field_edge_rows;
+  edge_rows.assign(net.width_cells, net.height_cells);
+  if (first < 0) return;
+  std::vector<Eigen::Vector2d> undistorted_px;
+  for (int x = first; x <= last; ++x) {
+    const Eigen::Vector2d uv = to_pixels(Eigen::Vector2d(x + 0.5, rows[x]), sx, sy);
+    undistorted_px.push_back(f * camera_.undistort((uv - centre_px) / f));
+  }
+  const std::vector<double> edge_y = convex_edge(undistorted_px);
+  for (int x = first; x <= last; ++x) {
+    const Eigen::Vector2d u(undistorted_px[x - first].x(), edge_y[x - first]);
+    const double edge_row = (centre_px.y() + f * camera_.distort(u / f).y()) / sy;
+    // where the boundary lies near the edge, the sky between them is not an object
+    edge_rows[x] = rows[x] - edge_row >= p.min_dip_cells ? edge_row : rows[x];
+  }
+  const std::vector<ColumnRun> runs = lowest_background_runs(net.segments, edge_rows, p.min_run_cells);
+
+  const Eigen::Vector3d camera_m = X_RobotCamera.translation();
+  const auto on_ground = [&](const Eigen::Vector2d& uv) -> std::optional<Eigen::Vector2d> {
+    const auto q = robots::pixel_to_plane(camera_, X_RobotCamera, uv, 0.0);
+    if (!q) return std::nullopt;
+    return q->head<2>().eval();
+  };
+  // how high a pixel's ray is at a horizontal distance from the camera (m)
+  const auto height_at = [&](const Eigen::Vector2d& uv, double distance_m) {
+    const robots::CameraRay ray = robots::pixel_ray(camera_, X_RobotCamera, uv);
+    const double horizontal = ray.direction.head<2>().norm();
+    return horizontal > 1e-9 ? ray.origin_m.z() + distance_m / horizontal * ray.direction.z() : camera_m.z();
+  };
+  for (int x = 0; x < net.width_cells;) {
+    if (runs[x].top < 0) {
+      ++x;
+      continue;
+    }
+    // one object: neighbouring columns with runs; its lowest point, the middle of the columns
+    // that reach it
+    int end = x, lowest = x, lowest_last = x, top = runs[x].top;
+    for (; end < net.width_cells && runs[end].top >= 0; ++end) {
+      top = std::min(top, runs[end].top);
+      if (runs[end].bottom > runs[lowest].bottom) lowest = lowest_last = end;
+      else if (runs[end].bottom == runs[lowest].bottom) lowest_last = end;
+    }
+    const int first_col = x, last_col = end - 1;
+    x = end;
+    const double bottom_row = runs[lowest].bottom;
+    const Eigen::Vector2d bottom_px = to_pixels(Eigen::Vector2d(0.5 * (lowest + lowest_last + 1), bottom_row), sx, sy);
+    const auto ground = on_ground(bottom_px);
+    const auto left = on_ground(to_pixels(Eigen::Vector2d(first_col, bottom_row), sx, sy));
+    const auto right = on_ground(to_pixels(Eigen::Vector2d(last_col + 1, bottom_row), sx, sy));
+    if (!ground || !left || !right) continue;
+    const double range_m = (*ground - camera_m.head<2>()).norm();
+    const double width_m = (*left - *right).norm();
+    if (range_m > p.max_range_m || width_m < p.min_width_m || width_m > p.max_width_m) continue;
+    // an object hidden below the image's bottom stands nearer than that edge shows, and its top
+    // may be up to a ball's depth farther than its nearest point (for the ball and the robot's own
+    // feet not to count)
+    const bool below_image = bottom_row >= net.height_cells;
+    if (below_image && bottom_row - top < p.min_hidden_share * net.height_cells) continue;
+    const double top_distance_m = range_m + (below_image ? p.hidden_depth_m : 0.0);
+    if (height_at(to_pixels(Eigen::Vector2d(0.5 * (lowest + lowest_last + 1), top), sx, sy), top_distance_m) <
+        p.min_height_m)
+      continue;
+    const double left_px = first_col * sx, right_px = (last_col + 1) * sx;
+    const auto in_columns = [&](const std::vector<ObjectPercept>& objects) {
+      return std::any_of(objects.begin(), objects.end(),
+                         [&](const ObjectPercept& o) { return o.pixel.x() >= left_px && o.pixel.x() <= right_px; });
+    };
+    const bool found = std::any_of(percepts->robots.begin(), percepts->robots.end(), [&](const ObjectPercept& r) {
+      return (r.position_m - *ground).norm() < p.robot_merge_m;
+    });
+    if (found || in_columns(percepts->balls) || in_columns(percepts->goalposts)) continue;
+    const PixelDetection detection{bottom_px, p.confidence};
+    debug_.field_robots.push_back(detection);
+    debug_.detections[static_cast<int>(HeatmapClass::Robot)].push_back(detection);
+    percepts->robots.push_back({*ground, bottom_px, p.confidence});
+  }
 }
 
 }  // namespace agent

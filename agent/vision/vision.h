@@ -25,6 +25,55 @@
 
 namespace agent {
 
+/// Robots from the segmentation, for the near robots that the heatmap misses (it was trained on
+/// small crops and marks the ground point between the feet, which a near robot often hides or
+/// leaves below the image): every column's lowest run of background cells below the field's edge
+/// (segmentation.h, convex_edge) is something standing on the field or hiding it down to the
+/// image's bottom; neighbouring columns make one object, and its lowest point, where it meets
+/// the ground, becomes a robot percept.
+struct FieldObstacleParams {
+  bool enabled = true;
+  /// Least height of a run (cells).
+  int min_run_cells = 2;
+  /// The boundary must lie this far below the field's edge for the cells between them to count
+  /// (cells): the boundary is noisy by about a cell.
+  double min_dip_cells = 2.0;
+  /// Width of the object on the ground at its lowest point (m): narrower is noise, wider is a
+  /// goal or a wall.
+  double min_width_m = 0.16;
+  double max_width_m = 1.2;
+  /// Least height of its top above the ground (m), at the distance of its lowest point: the
+  /// ball is lower.
+  double min_height_m = 0.35;
+  /// For an object that reaches the image's bottom, the height counts this much farther (m),
+  /// and it must cover at least this share of the image's height (the robot's own feet and the
+  /// ball at the lower edge do not).
+  double hidden_depth_m = 0.3;
+  double min_hidden_share = 0.25;
+  /// Only this near (m, on the ground from the camera): farther robots are the heatmap's.
+  double max_range_m = 3.0;
+  /// An object that the heatmap found within this (m, on the ground) adds nothing; nor does one
+  /// with the ball or a goalpost in its columns.
+  double robot_merge_m = 0.6;
+  /// Confidence of a robot percept from the segmentation.
+  double confidence = 0.6;
+
+  template <class V>
+  void visit(V& v) {
+    v("enabled", enabled);
+    v("min_run_cells", min_run_cells, config::Range{1, 100});
+    v("min_dip_cells", min_dip_cells, config::Range{0.0, 100.0});
+    v("min_width_m", min_width_m, config::Range{0.0, 10.0});
+    v("max_width_m", max_width_m, config::Range{0.0, 10.0});
+    v("min_height_m", min_height_m, config::Range{0.0, 10.0});
+    v("hidden_depth_m", hidden_depth_m, config::Range{0.0, 10.0});
+    v("min_hidden_share", min_hidden_share, config::Range{0.0, 1.0});
+    v("max_range_m", max_range_m, config::Range{0.0, 100.0});
+    v("robot_merge_m", robot_merge_m, config::Range{0.0, 10.0});
+    v("confidence", confidence, config::Range{0.0, 1.0});
+  }
+};
+
 struct VisionParams {
   VisionNetworkParams network;
   // thresholds tuned on frames with the training ball designs (docs/vision.md); one ball
@@ -33,6 +82,7 @@ struct VisionParams {
   PeakParams goalpost{0.5, 3.0, 8};
   PeakParams robot{0.5, 6.0, 8};
   SegmentationParams segmentation;
+  FieldObstacleParams field_obstacles;
   /// The ball's centre lies this high above the ground (m).
   double ball_radius_m = 0.1125;
   /// Percepts farther than this on the ground are dropped (m).
@@ -45,6 +95,7 @@ struct VisionParams {
     v("goalpost", goalpost);
     v("robot", robot);
     v("segmentation", segmentation);
+    v("field_obstacles", field_obstacles);
     v("ball_radius_m", ball_radius_m, config::Range{0.01, 1.0});
     v("max_range_m", max_range_m, config::Range{0.5, 100.0});
   }
@@ -60,6 +111,11 @@ struct PixelDetection {
 struct VisionDebug {
   NetworkOutput network;
   std::array<std::vector<PixelDetection>, kNumHeatmapClasses> detections;  ///< by HeatmapClass
+  /// Robots found in the segmentation (also among detections[Robot]); FieldObstacleParams.
+  std::vector<PixelDetection> field_robots;
+  /// Per column of the network's output, where the search for objects starts: the field's edge
+  /// where the boundary dips below it, else the boundary (cells; the height without field).
+  std::vector<double> field_edge_rows;
   std::vector<Eigen::Vector2d> boundary_px;
   std::vector<Eigen::Vector2d> line_px;
 };
@@ -82,6 +138,9 @@ class Vision {
   const VisionParams& params() const { return params_; }
 
  private:
+  /// Robot percepts from the segmentation that the heatmap did not give already.
+  void add_field_robots(const NetworkOutput& net, const Eigen::Isometry3d& X_RobotCamera, VisionPercepts* percepts);
+
   VisionParams params_;
   robots::CameraModel camera_;
   VisionNetwork network_;

@@ -53,6 +53,10 @@ struct Criteria {
   double ball_tolerance_radii = 0.6;
   double goalpost_tolerance_px = 8.0;
   double robot_tolerance_px = 12.0;
+  // robots on the ground, as obstacle avoidance uses them: a percept within this of a robot's
+  // ground point (between its feet) is on it, and a robot this near counts, feet in view or not
+  double robot_ground_tolerance_m = 0.5;
+  double robot_near_range_m = 2.0;
   double line_fraction = 0.2;
 };
 
@@ -195,6 +199,8 @@ int main(int argc, char** argv) {
     // three tolerances), elsewhere
     int false_no_ball = 0, false_near_ball = 0, false_elsewhere = 0;
     int goalpost_detections = 0, goalpost_true = 0, robot_detections = 0, robot_true = 0;
+    Recall robot_near_ground;
+    int robot_ground_percepts = 0, robot_ground_true = 0;
     std::vector<double> ball_rel_errors, render_ms, inference_ms, postprocess_ms, render_cpu_ms, inference_cpu_ms;
     IoU line_iou, field_iou, line_iou_full, field_iou_full;
 
@@ -304,6 +310,25 @@ int main(int argc, char** argv) {
                       criteria.goalpost_tolerance_px, 8.0, goalpost, goalpost_detections, goalpost_true);
       match_keypoints(render::LabelClass::Robot, agent::HeatmapClass::Robot, criteria.robot_min_visible_px,
                       criteria.robot_tolerance_px, 6.0, robot_recall, robot_detections, robot_true);
+      // robot percepts on the ground against the robots' ground points
+      const auto is_other_robot = [&](const render::ObjectLabel& o) {
+        return o.label == render::LabelClass::Robot && o.robot != s.camera_robot;
+      };
+      for (const agent::ObjectPercept& p : percepts.robots) {
+        ++robot_ground_percepts;
+        robot_ground_true += std::any_of(truth.objects.begin(), truth.objects.end(), [&](const render::ObjectLabel& o) {
+          return is_other_robot(o) && (o.ground_m.head<2>() - p.position_m).norm() < criteria.robot_ground_tolerance_m;
+        });
+      }
+      for (const render::ObjectLabel& o : truth.objects) {
+        if (!is_other_robot(o) || o.visible_px < criteria.robot_min_visible_px ||
+            (o.ground_m.head<2>() - camera_xy).norm() >= criteria.robot_near_range_m)
+          continue;
+        ++robot_near_ground.seen;
+        robot_near_ground.found += std::any_of(percepts.robots.begin(), percepts.robots.end(), [&](const auto& p) {
+          return (o.ground_m.head<2>() - p.position_m).norm() < criteria.robot_ground_tolerance_m;
+        });
+      }
 
       // segmentation at the network's resolution and at the camera's
       const agent::SegmentMap& seg = debug.network.segments;
@@ -353,7 +378,13 @@ int main(int argc, char** argv) {
         {"robot",
          {{"recall_0_6m", number_or_null(ratio(robot_recall.found, robot_recall.seen))},
           {"precision", number_or_null(ratio(robot_true, robot_detections))},
-          {"counts", robot_recall.to_json()}}},
+          {"counts", robot_recall.to_json()},
+          {"near_ground_recall_0_2m", number_or_null(ratio(robot_near_ground.found, robot_near_ground.seen))},
+          {"ground_precision", number_or_null(ratio(robot_ground_true, robot_ground_percepts))},
+          {"ground_counts",
+           {{"near", robot_near_ground.to_json()},
+            {"percepts", robot_ground_percepts},
+            {"percepts_on_a_robot", robot_ground_true}}}}},
         {"line_iou", number_or_null(line_iou.value())},
         {"field_iou", number_or_null(field_iou.value())},
         {"line_iou_full_res", number_or_null(line_iou_full.value())},

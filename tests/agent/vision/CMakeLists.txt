@@ -1,6 +1,6 @@
 # Unit tests of the robot's vision: post-processing, model loading and its errors; and one
 # end-to-end case that renders frames (the only one here that links render/).
-foreach(test camera_pose heatmap_peaks segmentation vision_network)
+foreach(test camera_pose heatmap_peaks segmentation vision vision_network)
   adultsim_test(agent_vision_${test}_test SOURCES ${test}_test.cpp LIBS agent_vision)
 endforeach()
 

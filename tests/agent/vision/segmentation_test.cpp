@@ -56,4 +56,46 @@ TEST(Segmentation, LinePointsBelowTheBoundaryOnly) {
   EXPECT_EQ(points.size(), 4u);
 }
 
+TEST(Segmentation, ConvexEdgeBridgesWhatStandsOnTheField) {
+  // a convex rim (a hill in the image: y down) with a dip of 5 where a robot hides the turf
+  std::vector<Eigen::Vector2d> points;
+  for (int i = 0; i <= 10; ++i) {
+    const double rim = 0.1 * (i - 5) * (i - 5);
+    points.emplace_back(i, rim + (i >= 6 && i <= 7 ? 5.0 : 0.0));
+  }
+  const std::vector<double> edge = agent::convex_edge(points);
+  ASSERT_EQ(edge.size(), points.size());
+  for (int i = 0; i <= 10; ++i) {
+    const double rim = 0.1 * (i - 5) * (i - 5);
+    if (i <= 5 || i >= 8) EXPECT_NEAR(edge[i], rim, 1e-12) << i;  // the rim where nothing stands
+    EXPECT_LE(edge[i], points[i].y() + 1e-12) << i;              // never below the boundary
+  }
+  // across the dip: the chord from the rim at 5 (0) to the rim at 8 (0.9)
+  EXPECT_NEAR(edge[6], 0.3, 1e-12);
+  EXPECT_NEAR(edge[7], 0.6, 1e-12);
+}
+
+TEST(Segmentation, LowestBackgroundRunPerColumn) {
+  // field from row 2; column 1: a robot's leg (rows 5-7) and its foot lower (rows 9-10);
+  // column 2: hidden from row 4 to the bottom; column 3: a single background cell (too short)
+  SegmentMap m = map_with(5, 12, 2, -1);
+  const auto set = [&](int x, int y) { m.class_id[y * 5 + x] = static_cast<std::uint8_t>(SegmentClass::Background); };
+  for (int y = 5; y <= 7; ++y) set(1, y);
+  for (int y = 9; y <= 10; ++y) set(1, y);
+  for (int y = 4; y < 12; ++y) set(2, y);
+  set(3, 6);
+  const std::vector<double> from(5, 2.0);
+  const std::vector<agent::ColumnRun> runs = agent::lowest_background_runs(m, from, 2);
+  ASSERT_EQ(runs.size(), 5u);
+  EXPECT_EQ(runs[0].top, -1);
+  EXPECT_EQ(runs[1].top, 9);
+  EXPECT_EQ(runs[1].bottom, 11);
+  EXPECT_EQ(runs[2].top, 4);
+  EXPECT_EQ(runs[2].bottom, 12);  // reaches the bottom edge
+  EXPECT_EQ(runs[3].top, -1);
+  // the sky above the field's edge is not searched
+  EXPECT_EQ(agent::lowest_background_runs(m, std::vector<double>(5, 0.0), 2)[0].top, 0);
+  EXPECT_EQ(agent::lowest_background_runs(m, std::vector<double>(5, 0.0), 2)[0].bottom, 2);
+}
+
 }  // namespace
