@@ -149,7 +149,8 @@ void Vision::add_field_robots(const NetworkOutput& net, const Eigen::Isometry3d&
     // may be up to a ball's depth farther than its nearest point (for the ball and the robot's own
     // feet not to count)
     const bool below_image = bottom_row >= net.height_cells;
-    if (below_image && bottom_row - top < p.min_hidden_share * net.height_cells) continue;
+    if (below_image && (bottom_row - top < p.min_hidden_share * net.height_cells || range_m < p.own_reach_m))
+      continue;
     const double top_distance_m = range_m + (below_image ? p.hidden_depth_m : 0.0);
     if (height_at(to_pixels(Eigen::Vector2d(0.5 * (lowest + lowest_last + 1), top), sx, sy), top_distance_m) <
         p.min_height_m)

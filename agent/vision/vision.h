@@ -50,6 +50,9 @@ struct FieldObstacleParams {
   /// ball at the lower edge do not).
   double hidden_depth_m = 0.3;
   double min_hidden_share = 0.25;
+  /// ... and the image's lower edge must lie at least this far from the camera on the ground
+  /// (m): nearer, the robot's own feet and arms may be what hides the turf there.
+  double own_reach_m = 0.5;
   /// Only this near (m, on the ground from the camera): farther robots are the heatmap's.
   double max_range_m = 3.0;
   /// An object that the heatmap found within this (m, on the ground) adds nothing; nor does one
@@ -68,6 +71,7 @@ struct FieldObstacleParams {
     v("min_height_m", min_height_m, config::Range{0.0, 10.0});
     v("hidden_depth_m", hidden_depth_m, config::Range{0.0, 10.0});
     v("min_hidden_share", min_hidden_share, config::Range{0.0, 1.0});
+    v("own_reach_m", own_reach_m, config::Range{0.0, 5.0});
     v("max_range_m", max_range_m, config::Range{0.0, 100.0});
     v("robot_merge_m", robot_merge_m, config::Range{0.0, 10.0});
     v("confidence", confidence, config::Range{0.0, 1.0});

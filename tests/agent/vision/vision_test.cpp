@@ -10,11 +10,11 @@ namespace {
 
 constexpr int kWidth = 80, kHeight = 56;
 
-// a camera 1.1 m up, looking forward and 0.5 rad down, in the robot's ground frame
-Eigen::Isometry3d camera_pose() {
+// a camera 1.1 m up, looking forward and `pitch_rad` down, in the robot's ground frame
+Eigen::Isometry3d camera_pose(double pitch_rad = 0.5) {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.translation() = Eigen::Vector3d(0.05, 0.0, 1.1);
-  X.linear() = Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  X.linear() = Eigen::AngleAxisd(pitch_rad, Eigen::Vector3d::UnitY()).toRotationMatrix();
   return X;
 }
 
@@ -82,6 +82,10 @@ TEST_F(VisionFieldRobots, BallLowObjectsNarrowSpecksAndFarRobotsAreNot) {
   hide(out, 10, 11, 30, 34);  // a speck one cell wide
   hide(out, 40, 44, 8, 12);   // an object at the field's edge, far away
   EXPECT_TRUE(percepts(std::move(out)).robots.empty());
+  // looking down at its own feet, what hides the turf at the image's bottom may be the robot itself
+  agent::NetworkOutput feet = field_view(0);
+  hide(feet, 32, 48, 30, kHeight);
+  EXPECT_TRUE(vision_.percepts_from(std::move(feet), 0, camera_pose(0.9)).robots.empty());
   agent::NetworkOutput off = field_view(8);
   hide(off, 32, 48, 8, kHeight);
   agent::VisionParams params;
