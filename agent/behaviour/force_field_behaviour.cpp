@@ -217,6 +217,8 @@ void ForceFieldBehaviour::try_kick(const BehaviourInput& in, const Eigen::Vector
   if (!ball.valid || ball.from_teammate || ball.age_s > params_.max_kick_ball_age_s) return;
   if (in.now_us - last_kick_us_ < robots::from_seconds(params_.kick_cooldown_s)) return;
   const Pose2& X = in.pose.X_FieldRobot;
+  for (const Eigen::Vector2d& o : obstacles_of(in))
+    if ((o - X.translation_m).norm() < params_.kick_min_obstacle_distance_m) return;
   const Eigen::Vector2d b = ball.position_field_m;
   const double goal_heading = angle_of(target_m - b);
   // the accepted error: the goal's window seen from the ball, at least the tolerance

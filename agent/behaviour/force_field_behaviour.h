@@ -78,6 +78,10 @@ struct BehaviourParams {
   double min_kick_strength = 0.5;
   double side_kick_strength_factor = 0.8;
   double kick_cooldown_s = 1.5;
+  /// No kick while an obstacle stands this close (m, robot to obstacle): in a duel the kicking
+  /// foot swings into the other robot's feet, and one kick in five with a robot that near was
+  /// followed by a fall (game telemetry, docs/gait.md); 0 turns the check off.
+  double kick_min_obstacle_distance_m = 0.6;
   double max_kick_ball_age_s = 0.5;     ///< only a ball seen this recently is kicked
   /// Our kick-off: the first kick may not score directly, so it is this weak (0..1).
   double kick_off_strength = 0.3;
@@ -147,6 +151,7 @@ struct BehaviourParams {
     v("min_kick_strength", min_kick_strength, config::Range{0.0, 1.0});
     v("side_kick_strength_factor", side_kick_strength_factor, config::Range{0.0, 1.0});
     v("kick_cooldown_s", kick_cooldown_s, config::Range{0.0, 30.0});
+    v("kick_min_obstacle_distance_m", kick_min_obstacle_distance_m, config::Range{0.0, 5.0});
     v("max_kick_ball_age_s", max_kick_ball_age_s, config::Range{0.0, 10.0});
     v("kick_off_strength", kick_off_strength, config::Range{0.0, 1.0});
     v("dribble", dribble);

@@ -233,6 +233,23 @@ TEST(ForceFieldBehaviour, KicksInTheFeasibleDirections) {
   }
 }
 
+TEST(ForceFieldBehaviour, NoKickWithARobotCloseBy) {
+  // the forward kick of KicksInTheFeasibleDirections, with another robot beside the kicker
+  const robots::FieldSpec field;
+  const Eigen::Vector2d ball_field(field.half_length_m() - 4.0, 0.0);
+  const Pose2 robot(ball_field - Eigen::Vector2d(0.3, 0.0), 0.0);
+  const double clearance_m = BehaviourParams{}.kick_min_obstacle_distance_m;
+  ASSERT_GT(clearance_m, 0.0);
+  for (const double obstacle_m : {0.5 * clearance_m, 2.0 * clearance_m}) {
+    PointMassWorld w = world_at(robot, ball_field);
+    w.obstacles_m = {robot.translation_m - Eigen::Vector2d(0.0, obstacle_m)};
+    ForceFieldBehaviour behaviour(field);
+    BehaviourOutput out;
+    behaviour.update(w.input(), &out);
+    EXPECT_EQ(out.kick.sequence, obstacle_m < clearance_m ? 0u : 1u) << "obstacle at " << obstacle_m << " m";
+  }
+}
+
 TEST(ForceFieldBehaviour, ReadyPositionsAreLegalAndReached) {
   const robots::FieldSpec field;
   const BehaviourParams params;
