@@ -12,6 +12,14 @@ Eigen::Vector2d to_pixels(const Eigen::Vector2d& cells, double sx, double sy) {
   return Eigen::Vector2d(cells.x() * sx, cells.y() * sy);
 }
 
+// where a pixel's ray meets the plane z = height_m, on the ground (x, y)
+std::optional<Eigen::Vector2d> on_plane(const robots::CameraModel& camera, const Eigen::Isometry3d& X_RobotCamera,
+                                        const Eigen::Vector2d& uv, double height_m) {
+  const auto p = robots::pixel_to_plane(camera, X_RobotCamera, uv, height_m);
+  if (!p) return std::nullopt;
+  return p->head<2>().eval();
+}
+
 }  // namespace
 
 std::vector<PixelDetection> detections_in_pixels(const std::vector<HeatmapPeak>& peaks, double pixels_per_cell_x,
@@ -44,10 +52,8 @@ VisionPercepts Vision::percepts_from(NetworkOutput output, robots::TimeUs stamp_
   const std::array<std::vector<ObjectPercept>*, kNumHeatmapClasses> targets{&percepts.balls, &percepts.goalposts,
                                                                             &percepts.robots};
   const auto on_ground = [&](const Eigen::Vector2d& uv, double height_m) -> std::optional<Eigen::Vector2d> {
-    const auto p = robots::pixel_to_plane(camera_, X_RobotCamera, uv, height_m);
-    if (!p) return std::nullopt;
-    const Eigen::Vector2d ground = p->head<2>();
-    if ((ground - X_RobotCamera.translation().head<2>()).norm() > params_.max_range_m) return std::nullopt;
+    const auto ground = on_plane(camera_, X_RobotCamera, uv, height_m);
+    if (!ground || (*ground - X_RobotCamera.translation().head<2>()).norm() > params_.max_range_m) return std::nullopt;
     return ground;
   };
   for (int c = 0; c < kNumHeatmapClasses; ++c) {
@@ -65,8 +71,6 @@ VisionPercepts Vision::percepts_from(NetworkOutput output, robots::TimeUs stamp_
     debug_.boundary_px.push_back(uv);
     if (const auto ground = on_ground(uv, 0.0)) percepts.field_boundary_m.push_back(*ground);
   }
-  debug_.field_robots.clear();
-  debug_.field_edge_rows.clear();
   if (params_.field_obstacles.enabled) add_field_robots(net, X_RobotCamera, &percepts);
   debug_.line_px.clear();
   for (const Eigen::Vector2d& cell : line_points(net.segments, params_.segmentation)) {
@@ -92,8 +96,7 @@ void Vision::add_field_robots(const NetworkOutput& net, const Eigen::Isometry3d&
       if (first < 0) first = x;
       last = x;
     }
-  std::vector<double>& edge_rows = debug_.field_edge_rows;
-  edge_rows.assign(net.width_cells, net.height_cells);
+  std::vector<double> edge_rows(net.width_cells, net.height_cells);
   if (first < 0) return;
   std::vector<Eigen::Vector2d> undistorted_px;
   for (int x = first; x <= last; ++x) {
@@ -110,11 +113,7 @@ void Vision::add_field_robots(const NetworkOutput& net, const Eigen::Isometry3d&
   const std::vector<ColumnRun> runs = lowest_background_runs(net.segments, edge_rows, p.min_run_cells);
 
   const Eigen::Vector3d camera_m = X_RobotCamera.translation();
-  const auto on_ground = [&](const Eigen::Vector2d& uv) -> std::optional<Eigen::Vector2d> {
-    const auto q = robots::pixel_to_plane(camera_, X_RobotCamera, uv, 0.0);
-    if (!q) return std::nullopt;
-    return q->head<2>().eval();
-  };
+  const auto on_ground = [&](const Eigen::Vector2d& uv) { return on_plane(camera_, X_RobotCamera, uv, 0.0); };
   // how high a pixel's ray is at a horizontal distance from the camera (m)
   const auto height_at = [&](const Eigen::Vector2d& uv, double distance_m) {
     const robots::CameraRay ray = robots::pixel_ray(camera_, X_RobotCamera, uv);
@@ -165,7 +164,6 @@ void Vision::add_field_robots(const NetworkOutput& net, const Eigen::Isometry3d&
     });
     if (found || in_columns(percepts->balls) || in_columns(percepts->goalposts)) continue;
     const PixelDetection detection{bottom_px, p.confidence};
-    debug_.field_robots.push_back(detection);
     debug_.detections[static_cast<int>(HeatmapClass::Robot)].push_back(detection);
     percepts->robots.push_back({*ground, bottom_px, p.confidence});
   }

@@ -114,12 +114,8 @@ struct PixelDetection {
 /// What one frame produced before projection, for diagnostics and evaluation.
 struct VisionDebug {
   NetworkOutput network;
-  std::array<std::vector<PixelDetection>, kNumHeatmapClasses> detections;  ///< by HeatmapClass
-  /// Robots found in the segmentation (also among detections[Robot]); FieldObstacleParams.
-  std::vector<PixelDetection> field_robots;
-  /// Per column of the network's output, where the search for objects starts: the field's edge
-  /// where the boundary dips below it, else the boundary (cells; the height without field).
-  std::vector<double> field_edge_rows;
+  /// by HeatmapClass; robots include those found in the segmentation (FieldObstacleParams)
+  std::array<std::vector<PixelDetection>, kNumHeatmapClasses> detections;
   std::vector<Eigen::Vector2d> boundary_px;
   std::vector<Eigen::Vector2d> line_px;
 };
