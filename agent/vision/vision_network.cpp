@@ -1,10 +1,10 @@
 #include "agent/vision/vision_network.h"
 
+#include "agent/vision/network_input.h"
 #include "agent/vision/onnx_info.h"
 
 #include <opencv2/core.hpp>
 #include <opencv2/dnn.hpp>
-#include <opencv2/imgproc.hpp>
 
 #include <algorithm>
 
@@ -39,20 +39,16 @@ struct VisionNetwork::Impl {
   int out_height = 0;
   cv::dnn::Net net;
   std::vector<cv::String> output_names{kHeatmapOutput, kSegmentOutput};
-  cv::Mat resized;
+  std::unique_ptr<NetworkInput> input;
+  cv::Mat blob;
 
   [[noreturn]] void fail(const std::string& problem) const {
     throw VisionModelError("vision: model '" + path.string() + "': " + problem);
   }
 
-  std::vector<cv::Mat> forward(const cv::Mat& rgb) {
-    const cv::Mat* input = &rgb;
-    if (rgb.cols != input_width_px || rgb.rows != input_height_px) {
-      cv::resize(rgb, resized, cv::Size(input_width_px, input_height_px), 0.0, 0.0, cv::INTER_AREA);
-      input = &resized;
-    }
-    // the image is RGB already, as the network was trained
-    const cv::Mat blob = cv::dnn::blobFromImage(*input, 1.0 / 255.0, cv::Size(), cv::Scalar(), false, false, CV_32F);
+  // `rgb`: a camera image, RGB already, as the network was trained
+  std::vector<cv::Mat> forward(const std::uint8_t* rgb) {
+    input->fill(rgb, blob.ptr<float>());
     net.setInput(blob);
     std::vector<cv::Mat> outputs;
     net.forward(outputs, output_names);
@@ -96,13 +92,21 @@ VisionNetwork::VisionNetwork(const VisionNetworkParams& params, int camera_width
       m.fail("expected outputs heatmaps and segmentation of " + dims_text(expected_output) + ", found " + found);
   }
   if (const auto it = info.metadata.find("size"); it != info.metadata.end()) m.size = it->second;
+  try {
+    m.input = std::make_unique<NetworkInput>(camera_width_px, camera_height_px, m.input_width_px, m.input_height_px);
+  } catch (const std::invalid_argument& e) {
+    m.fail(e.what());
+  }
+  const int blob_dims[4] = {1, 3, m.input_height_px, m.input_width_px};
+  m.blob.create(4, blob_dims, CV_32F);
 
   try {
     m.net = cv::dnn::readNetFromONNX(m.path.string());
     m.net.setPreferableBackend(cv::dnn::DNN_BACKEND_OPENCV);
     m.net.setPreferableTarget(cv::dnn::DNN_TARGET_CPU);
     // one run at start-up: the importer accepted it, and it gives what it declares
-    const std::vector<cv::Mat> outputs = m.forward(cv::Mat::zeros(m.input_height_px, m.input_width_px, CV_8UC3));
+    const std::vector<std::uint8_t> black(static_cast<std::size_t>(camera_width_px) * camera_height_px * 3, 0);
+    const std::vector<cv::Mat> outputs = m.forward(black.data());
     for (std::size_t i = 0; i < outputs.size(); ++i) {
       const cv::Mat& o = outputs[i];
       if (o.dims != 4 || o.size[0] != 1 || o.size[1] != 3 || o.size[2] != m.out_height || o.size[3] != m.out_width)
@@ -123,8 +127,7 @@ NetworkOutput VisionNetwork::infer(const robots::CameraImage& image) {
     throw std::invalid_argument("vision: camera image is " + std::to_string(image.width_px) + " x " +
                                 std::to_string(image.height_px) + ", the network was set up for " +
                                 std::to_string(m.camera_width_px) + " x " + std::to_string(m.camera_height_px));
-  const cv::Mat rgb(image.height_px, image.width_px, CV_8UC3, const_cast<std::uint8_t*>(image.rgb.data()));
-  const std::vector<cv::Mat> outputs = m.forward(rgb);
+  const std::vector<cv::Mat> outputs = m.forward(image.rgb.data());
   NetworkOutput out;
   out.width_cells = m.out_width;
   out.height_cells = m.out_height;

@@ -1,8 +1,9 @@
 // The vision network in the agent: an ONNX model (tools/vision) run with OpenCV's DNN module on
 // the CPU. Input: the camera image resized to the network's input (320 x 224 for the 320 x 240
-// camera: every dimension must be divisible by 32, and resizing keeps the whole field of view;
-// OpenCV's INTER_AREA, as in training). Outputs at 1/4 of the input: heatmaps for ball, goalpost
-// and robot, and segmentation logits for background, field and line.
+// camera: every dimension must be divisible by 32, and resizing keeps the whole field of view)
+// by area resampling, as OpenCV's INTER_AREA in training (network_input.h). Outputs at 1/4 of
+// the input: heatmaps for ball, goalpost and robot, and segmentation logits for background,
+// field and line.
 //
 // Threads and determinism: OpenCV DNN parallelises each layer over cv::getNumThreads() threads,
 // a process-wide setting (cv::setNumThreads) that this class never changes; a program that runs

@@ -1,7 +1,7 @@
 """The rendered dataset (tools/dataset's make_dataset output) as training tensors.
 
 Images are resized from the camera's 320 x 240 to the network's 320 x 224 with OpenCV's
-INTER_AREA, as the agent does (agent/vision/vision_network.cpp). Targets live at 1/4 of the
+INTER_AREA, as the agent does (agent/vision/network_input.cpp). Targets live at 1/4 of the
 network input (80 x 56 cells); a cell's centre is at (j + 0.5, i + 0.5) in cell units:
 - heatmaps: a Gaussian (peak 1, sigma in cells) per object at its key point: the ball's centre,
   a goalpost's foot, a robot's ground point (between its feet); other robots only, never the

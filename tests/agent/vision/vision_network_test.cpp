@@ -155,4 +155,16 @@ TEST(VisionNetwork, ConfiguredInputSizeMustMatchTheModel) {
   EXPECT_NE(error.find("is 1x3x224x320, expected 1x3x256x320"), std::string::npos) << error;
 }
 
+TEST(VisionNetwork, CameraImageSmallerThanTheInputIsRefused) {
+  const agent::VisionNetworkParams params;
+  try {
+    agent::VisionNetwork net(params, 320, 200);
+    FAIL() << "no error";
+  } catch (const agent::VisionModelError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("vision_light.onnx"), std::string::npos) << what;
+    EXPECT_NE(what.find("must not be larger than the camera image 320 x 200"), std::string::npos) << what;
+  }
+}
+
 }  // namespace
