@@ -232,6 +232,18 @@ class AssetBuilder {
     Mesh floor = ground_rectangle(V2(-wx - 1, -wy - 1), V2(wx + 1, wy + 1), 2.0, rgba8(c.floor_colour_rgb));
     for (Vertex& v : floor.vertices) v.rgba = rgba8(jitter(c.floor_colour_rgb, 0.08));
     floor.set_planar_uv(0.01);
+    floor.name = "floor";
+    // the cells under the turf never show, and rasterising them cost 0.2 ms of a 4 ms frame
+    auto under_turf = [&](std::uint32_t k) {
+      const auto& p = floor.vertices[k].position_m;
+      return std::abs(p[0]) <= ex && std::abs(p[1]) <= ey;
+    };
+    std::vector<std::uint32_t> seen;
+    for (std::size_t t = 0; t + 2 < floor.indices.size(); t += 3)
+      if (!(under_turf(floor.indices[t]) && under_turf(floor.indices[t + 1]) && under_turf(floor.indices[t + 2])))
+        seen.insert(seen.end(), floor.indices.begin() + static_cast<std::ptrdiff_t>(t),
+                    floor.indices.begin() + static_cast<std::ptrdiff_t>(t) + 3);
+    floor.indices = std::move(seen);
 
     // walls in panels of slightly different paint, one mesh per side (out of view, skipped)
     const std::array<V2, 5> corners = {V2(wx, wy), V2(-wx, wy), V2(-wx, -wy), V2(wx, -wy), V2(wx, wy)};

@@ -67,6 +67,47 @@ TEST(Scene, LinesAreTheLineLayout) {
   EXPECT_GE(on_circle, 4 * 16);
 }
 
+TEST(Scene, FloorCoversTheHallAroundTheTurfButNotUnderIt) {
+  const robots::FieldSpec field;
+  const auto assets = render_test::game_assets();
+  const render::Mesh& floor = assets->meshes[instance_with_mesh(*assets, "floor").mesh];
+  const double ex = field.half_length_m() + field.border_strip_width_m;
+  const double ey = field.half_width_m() + field.border_strip_width_m;
+  const double wx = ex + assets->config.surroundings.wall_distance_m;
+  const double wy = ey + assets->config.surroundings.wall_distance_m;
+  auto xy = [&](std::uint32_t k) {
+    return Eigen::Vector2d(floor.vertices[k].position_m[0], floor.vertices[k].position_m[1]);
+  };
+  auto covered = [&](const Eigen::Vector2d& q) {
+    for (std::size_t t = 0; t + 2 < floor.indices.size(); t += 3) {
+      const Eigen::Vector2d a = xy(floor.indices[t]), b = xy(floor.indices[t + 1]), c = xy(floor.indices[t + 2]);
+      auto side = [](const Eigen::Vector2d& p0, const Eigen::Vector2d& p1, const Eigen::Vector2d& p) {
+        return (p1 - p0).x() * (p - p0).y() - (p1 - p0).y() * (p - p0).x();
+      };
+      if (side(a, b, q) >= 0 && side(b, c, q) >= 0 && side(c, a, q) >= 0) return true;
+    }
+    return false;
+  };
+  ASSERT_FALSE(floor.indices.empty());
+  for (std::size_t t = 0; t + 2 < floor.indices.size(); t += 3) {
+    bool inside = true;
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Vector2d p = xy(floor.indices[t + k]);
+      inside = inside && std::abs(p.x()) <= ex && std::abs(p.y()) <= ey;
+    }
+    EXPECT_FALSE(inside) << "triangle " << t / 3 << " lies under the turf";
+  }
+  // every point between the turf and the walls has floor under it
+  int points = 0;
+  for (double x = -wx; x <= wx; x += 0.25)
+    for (double y = -wy; y <= wy; y += 0.25) {
+      if (std::abs(x) < ex && std::abs(y) < ey) continue;
+      ++points;
+      EXPECT_TRUE(covered({x, y})) << x << ", " << y;
+    }
+  EXPECT_GT(points, 100);
+}
+
 TEST(Scene, GoalpostsStandWhereTheFieldSpecPutsThem) {
   const robots::FieldSpec field;
   const auto assets = render_test::game_assets();
