@@ -39,18 +39,31 @@ agent::ReplayResult replay_one(const agent::LocalizationLog& log, const agent::F
       std::filesystem::path(trace_dir) / (std::filesystem::path(file).stem().string() + ".csv");
   std::ofstream trace(trace_file);
   if (!trace) throw agent::LocalizationLogError(trace_file.string() + ": cannot open for writing");
-  trace << "t_s,kind,est_x_m,est_y_m,est_theta_rad,confidence,anchored,line_points,goalposts,marks,true_x_m,true_y_m,"
-           "true_theta_rad\n";
+  trace << "t_s,kind,est_x_m,est_y_m,est_theta_rad,confidence,anchored,line_points,goalposts,marks,own_half,"
+           "teammate_ball,teammate_ball_anchored,true_x_m,true_y_m,true_theta_rad\n";
   trace.precision(6);
   robots::TimeUs now_us = 0;
   const agent::ReplayResult r = agent::replay(log, params, [&](const agent::LocalizationLogEntry& e, const agent::RobotPose& p) {
     using Kind = agent::LocalizationLogEntry::Kind;
-    if (e.kind == Kind::predict) now_us = e.now_us;
-    if (e.kind != Kind::update && e.kind != Kind::truth) return;
-    trace << robots::to_seconds(e.kind == Kind::truth ? e.now_us : now_us) << "," << (e.kind == Kind::truth ? "truth" : "frame")
-          << "," << p.X_FieldRobot.x() << "," << p.X_FieldRobot.y() << "," << p.X_FieldRobot.rotation_rad << ","
-          << p.confidence << "," << p.symmetry_anchored << "," << e.percepts.line_points_m.size() << ","
-          << e.percepts.goalposts.size() << "," << e.percepts.penalty_marks.size();
+    if (e.kind == Kind::predict) {
+      now_us = e.now_us;
+      return;
+    }
+    // resets get a row of their own, with the estimate they left
+    const char* kind = e.kind == Kind::update             ? "frame"
+                       : e.kind == Kind::truth            ? "truth"
+                       : e.kind == Kind::initial_placement ? "placement"
+                       : e.kind == Kind::penalty_reentry  ? "reentry"
+                                                          : "fall";
+    trace << robots::to_seconds(e.kind == Kind::truth ? e.now_us : now_us) << "," << kind << "," << p.X_FieldRobot.x()
+          << "," << p.X_FieldRobot.y() << "," << p.X_FieldRobot.rotation_rad << "," << p.confidence << ","
+          << p.symmetry_anchored << "," << e.percepts.line_points_m.size() << "," << e.percepts.goalposts.size() << ","
+          << e.percepts.penalty_marks.size();
+    if (e.kind == Kind::update)
+      trace << "," << e.context.own_half << "," << e.context.teammate_ball_m.has_value() << ","
+            << e.context.teammate_ball_anchored;
+    else
+      trace << ",,,";
     if (e.kind == Kind::truth) trace << "," << e.pose.x() << "," << e.pose.y() << "," << e.pose.rotation_rad << "\n";
     else trace << ",,,\n";
   });
@@ -72,7 +85,8 @@ int main(int argc, char** argv) {
   app.add_option("--json", json_file, "also write the figures as JSON");
   std::string trace_dir;
   app.add_option("--trace", trace_dir,
-                 "writes <log>.csv there: the estimate after every camera frame and the truth at the samples");
+                 "writes <log>.csv there: the estimate after every camera frame and reset (with the frame's own-half and "
+                 "teammate-ball context) and the truth at the samples");
   std::string stream_suffix;
   app.add_option("--stream-suffix", stream_suffix,
                  "appended to the logged random stream name: the same game with other noise draws (compare "

@@ -54,6 +54,10 @@ TEST(LocalizationReplay, PrintsTheFiguresOfEachLog) {
   EXPECT_NE(body.str().find("\"samples\": 5"), std::string::npos) << body.str();
   // the trace: a row per camera frame and per truth sample
   std::ifstream trace(dir / "localization_team1_player1.csv");
+  std::string header;
+  std::getline(trace, header);
+  EXPECT_NE(header.find(",anchored,"), std::string::npos) << header;
+  EXPECT_NE(header.find(",own_half,teammate_ball,teammate_ball_anchored,"), std::string::npos) << header;
   int frames = 0, truths = 0;
   for (std::string line; std::getline(trace, line);) {
     frames += line.find(",frame,") != std::string::npos;
