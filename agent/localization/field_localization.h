@@ -65,11 +65,15 @@ struct FieldLocalizationParams {
   double line_weight = 1.0;
   /// Line points whose nearest marking is the centre circle weigh this much more.
   double circle_weight = 2.0;
-  /// Goalposts: noise at zero range and per metre (m), outlier share, weight.
+  /// Goalposts: noise at zero range and per metre (m), outlier share, weight. At weight 1 a post
+  /// still counts as much as about three line points of a frame's 40 (their sum is scaled to 12).
+  /// 3, as first chosen, let false or far posts of the vision pull robots metres away: replaying
+  /// four robots' logs of two vision games (localization_replay) with 1 instead of 3 cut the
+  /// share of samples more than 1 m off from 0.23 to 0.13 (0.24 to 0.20 with other noise draws).
   double goalpost_sigma_m = 0.15;
   double goalpost_sigma_per_m = 0.06;
   double goalpost_outlier_share = 0.1;
-  double goalpost_weight = 3.0;
+  double goalpost_weight = 1.0;
   /// Penalty and centre marks: noise, outlier share, weight.
   double mark_sigma_m = 0.12;
   double mark_sigma_per_m = 0.05;
