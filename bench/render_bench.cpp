@@ -81,6 +81,17 @@ int main(int argc, char** argv) {
   const Timing scene_timing = time_frames(frames, [&] { render::build_scene(assets, truth); });
   std::printf("build_scene: %.3f ms\n", scene_timing.wall_median_ms);
   const render::Scene scene = render::build_scene(assets, truth);
+  // vertex work scales with the triangles drawn: what each mesh of the scene brings
+  std::size_t triangles = 0;
+  std::printf("triangles per mesh (all instances, before culling):");
+  std::vector<std::size_t> per_mesh(assets->meshes.size(), 0);
+  for (const render::Instance& i : scene.instances) per_mesh[static_cast<std::size_t>(i.mesh)] += assets->meshes[i.mesh].triangle_count();
+  for (std::size_t k = 0; k < per_mesh.size(); ++k) {
+    if (per_mesh[k] == 0) continue;
+    triangles += per_mesh[k];
+    std::printf(" %s %zu;", assets->meshes[k].name.c_str(), per_mesh[k]);
+  }
+  std::printf(" total %zu\n", triangles);
   render::Sensor sensor;
   sensor.noise_seed = 1;
 

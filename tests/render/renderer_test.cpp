@@ -200,6 +200,33 @@ TEST(Renderer, SameSceneAndSeedGiveTheSameBytes) {
   EXPECT_EQ(e.image.stamp_us, later.time_us);
 }
 
+// a colour frame masks the render pixels that the lens warp never reads; with labels nothing is
+// masked, so the two images agree only if the mask spares every pixel the warp reads
+TEST(Renderer, ColourFrameIsTheSameWithAndWithoutTheLabelPass) {
+  const GameView view;
+  for (const double supersampling : {1.0, 2.0}) {
+    for (const auto& [width, height] : {std::pair{320, 240}, std::pair{640, 480}}) {
+      robots::CameraParams params = render_test::op2x()->camera();
+      params.width_px = width;
+      params.height_px = height;
+      render::Camera camera = view.camera;
+      camera.model = render::CameraModel::from_params(params);
+      render::Sensor sensor = quiet_sensor(3);
+      sensor.config.supersampling = supersampling;
+      const render::Frame colour = renderer().render(view.scene, camera, view.X_FieldCamera, sensor, render::Passes::Colour);
+      const render::Frame both =
+          renderer().render(view.scene, camera, view.X_FieldCamera, sensor, render::Passes::ColourAndLabels);
+      EXPECT_EQ(colour.image.rgb, both.image.rgb) << width << "x" << height << ", supersampling " << supersampling;
+    }
+  }
+  const render::Camera overview = render::overview_camera({});
+  const render::Frame colour =
+      renderer().render(view.scene, overview, overview.X_LinkCamera, quiet_sensor(3), render::Passes::Colour);
+  const render::Frame both =
+      renderer().render(view.scene, overview, overview.X_LinkCamera, quiet_sensor(3), render::Passes::ColourAndLabels);
+  EXPECT_EQ(colour.image.rgb, both.image.rgb) << "overview camera";
+}
+
 TEST(Renderer, TwoBallDesignsDiffer) {
   const Eigen::Vector3d near_ball(-2.0, -0.1, 0.1125);
   const GameView classic(0, near_ball), stripes(3, near_ball);

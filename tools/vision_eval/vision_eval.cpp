@@ -213,22 +213,26 @@ int main(int argc, char** argv) {
       const render::Camera camera = render::head_camera(*model, s.camera_robot);
       const Eigen::Isometry3d X_FieldCamera = render::camera_pose(camera, s.truth);
       const render::Sensor sensor{s.sensor, robots::stream_seed(seed, "vision_eval.noise." + std::to_string(i))};
-      // the labelled render first: it uploads this scene's assets, so that the timed colour
-      // render below costs what a frame in a match costs
+      // The labelled render first: its colour image is the one evaluated (the label pass does
+      // not change it), and it uploads this scene's assets, so that the timed colour render
+      // below costs what a frame in a match costs. That one uses a match camera's settings:
+      // the dataset supersamples half of its images, a match camera (by default) none.
       const render::Frame truth = renderer.render(scene, camera, X_FieldCamera, sensor);
+      render::Sensor match_sensor = sensor;
+      match_sensor.config.supersampling = render::CameraConfig{}.supersampling;
       const auto render_start = Clock::now();
       double cpu_start = thread_cpu_ms();
-      const render::Frame frame = renderer.render(scene, camera, X_FieldCamera, sensor, render::Passes::Colour);
+      renderer.render(scene, camera, X_FieldCamera, match_sensor, render::Passes::Colour);
       render_ms.push_back(ms_since(render_start));
       render_cpu_ms.push_back(thread_cpu_ms() - cpu_start);
 
       const auto inference_start = Clock::now();
       cpu_start = thread_cpu_ms();
-      agent::NetworkOutput output = vision.network().infer(frame.image);
+      agent::NetworkOutput output = vision.network().infer(truth.image);
       inference_ms.push_back(ms_since(inference_start));
       inference_cpu_ms.push_back(thread_cpu_ms() - cpu_start);
       const auto post_start = Clock::now();
-      const agent::VisionPercepts percepts = vision.percepts_from(std::move(output), frame.image.stamp_us, X_FieldCamera);
+      const agent::VisionPercepts percepts = vision.percepts_from(std::move(output), truth.image.stamp_us, X_FieldCamera);
       postprocess_ms.push_back(ms_since(post_start));
       const agent::VisionDebug& debug = vision.debug();
 
@@ -237,7 +241,7 @@ int main(int argc, char** argv) {
         char name[32];
         std::snprintf(name, sizeof name, "%06d.png", i);
         cv::imwrite((std::filesystem::path(dump_dir) / name).string(),
-                    annotated(frame.image, truth, debug, s.camera_robot));
+                    annotated(truth.image, truth, debug, s.camera_robot));
       }
 
       const Eigen::Vector2d camera_xy = X_FieldCamera.translation().head<2>();
@@ -397,7 +401,8 @@ int main(int argc, char** argv) {
           {"inference_cpu_ms", number_or_null(robots::median(inference_cpu_ms))},
           {"statistic", "median per frame, one thread; *_ms wall clock, *_cpu_ms the thread's CPU time"},
           {"width_px", camera_model.width_px()},
-          {"height_px", camera_model.height_px()}}},
+          {"height_px", camera_model.height_px()},
+          {"render_supersampling", render::CameraConfig{}.supersampling}}},
         {"effective_config_yaml", YAML::Dump(config::to_yaml(params))}};
     const std::filesystem::path out_path(out_file);
     if (out_path.has_parent_path()) std::filesystem::create_directories(out_path.parent_path());
