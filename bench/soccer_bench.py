@@ -1,12 +1,15 @@
 #!/usr/bin/env python3
-"""Plays N seeds of the oracle 2 vs 2 game and of ours against the baseline and prints the
-issue's figures: goals per game, falls per robot per 5 minutes, median localization error, the
-real-time factor and where the time goes; for the baseline match also wins and goal difference.
+"""Plays N seeds of each match file (the default vision 2 vs 2, the oracle 2 vs 2, ours against
+the baseline) and prints the issue's figures: goals per game, falls per robot per 5 minutes,
+median localization error, the real-time factor and where the time goes; for the baseline
+match also wins and goal difference.
 
-    bench/soccer_bench.py [--seeds N] [--first-seed S] [--duration S] [--jobs J] [--out DIR]
+    bench/soccer_bench.py [--matches 2v2,2v2_oracle,2v2_vs_baseline] [--seeds N] [--first-seed S]
+                          [--duration S] [--jobs J] [--threads T] [--out DIR]
 
 Runs build/bin/match (build it first); not run by ctest. --duration caps each game in
-simulated seconds (a full game is about 21 minutes with READY, SET and half time)."""
+simulated seconds (a full game is about 21 minutes with READY, SET and half time). A vision
+game takes about 13 to 45 minutes of wall time on two cores, depending on the machine."""
 
 import argparse
 import json
@@ -17,13 +20,13 @@ import sys
 from concurrent.futures import ThreadPoolExecutor
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
-MATCHES = ["2v2_oracle", "2v2_vs_baseline"]
+MATCHES = ["2v2", "2v2_oracle", "2v2_vs_baseline"]
 
 
 def play(match, seed, args):
     out = pathlib.Path(args.out) / f"{match}_seed{seed}"
     cmd = [str(ROOT / "build/bin/match"), str(ROOT / "matches" / f"{match}.yaml"), "--seed", str(seed),
-           "--out", str(out), "--quiet"]
+           "--out", str(out), "--quiet", "--threads", str(args.threads)]
     if args.duration is not None:
         cmd += ["--duration", str(args.duration)]
     done = subprocess.run(cmd, capture_output=True, text=True)
@@ -49,6 +52,7 @@ def summarise(match, results):
         loc = [x["localization_error_median_m"] for x in robots if x.get("localization_samples", 0) > 0]
         print(f"  seed {r['seed']}: score {r['score'][0]}:{r['score'][1]}, {r['sim_time_s']:.0f} s simulated, "
               f"falls/robot/5 min {falls:.2f}, localization median {statistics.median(loc) if loc else float('nan'):.3f} m, "
+              f"falls {[x['falls'] for x in robots]}, localization medians m {[round(v, 2) for v in loc]}, "
               f"kicks {[x['kicks'] for x in robots]}, distance m {[round(x['distance_m']) for x in robots]}, "
               f"{r['real_time_factor']:.2f} x real time")
     goals = [sum(r["score"]) for r in ok]
@@ -76,15 +80,21 @@ def main():
     parser.add_argument("--seeds", type=int, default=5)
     parser.add_argument("--first-seed", type=int, default=1)
     parser.add_argument("--duration", type=float, default=None, help="cap in simulated seconds")
-    parser.add_argument("--jobs", type=int, default=1, help="games at once (one core each)")
+    parser.add_argument("--matches", default=",".join(MATCHES), help="match files under matches/, comma-separated")
+    parser.add_argument("--jobs", type=int, default=1, help="games at once")
+    parser.add_argument("--threads", type=int, default=1, help="worker threads per game (match --threads)")
     parser.add_argument("--out", default=str(ROOT / "out/soccer_bench"))
     args = parser.parse_args()
     if not (ROOT / "build/bin/match").exists():
         sys.exit("soccer_bench: build/bin/match is missing; build the project first")
-    jobs = [(m, s) for m in MATCHES for s in range(args.first_seed, args.first_seed + args.seeds)]
+    matches = [m for m in args.matches.split(",") if m]
+    for m in matches:
+        if not (ROOT / "matches" / f"{m}.yaml").exists():
+            sys.exit(f"soccer_bench: no match file matches/{m}.yaml")
+    jobs = [(m, s) for m in matches for s in range(args.first_seed, args.first_seed + args.seeds)]
     with ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
         results = list(pool.map(lambda job: play(job[0], job[1], args), jobs))
-    for match in MATCHES:
+    for match in matches:
         summarise(match, [r for r in results if r["match"] == match])
 
 
