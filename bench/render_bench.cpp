@@ -85,7 +85,10 @@ int main(int argc, char** argv) {
   std::size_t triangles = 0;
   std::printf("triangles per mesh (all instances, before culling):");
   std::vector<std::size_t> per_mesh(assets->meshes.size(), 0);
-  for (const render::Instance& i : scene.instances) per_mesh[static_cast<std::size_t>(i.mesh)] += assets->meshes[i.mesh].triangle_count();
+  for (const render::Instance& i : scene.instances) {
+    const auto mesh = static_cast<std::size_t>(i.mesh);
+    per_mesh[mesh] += assets->meshes[mesh].triangle_count();
+  }
   for (std::size_t k = 0; k < per_mesh.size(); ++k) {
     if (per_mesh[k] == 0) continue;
     triangles += per_mesh[k];

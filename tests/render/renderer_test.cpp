@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <string>
 
 namespace {
 
@@ -200,10 +201,16 @@ TEST(Renderer, SameSceneAndSeedGiveTheSameBytes) {
   EXPECT_EQ(e.image.stamp_us, later.time_us);
 }
 
-// a colour frame masks the render pixels that the lens warp never reads; with labels nothing is
-// masked, so the two images agree only if the mask spares every pixel the warp reads
+// the label pass draws into a second target in the same pass: the colour image must not depend
+// on it (vision_eval evaluates the labelled frame's image, a match renders colour only)
 TEST(Renderer, ColourFrameIsTheSameWithAndWithoutTheLabelPass) {
   const GameView view;
+  auto expect_same = [&](const render::Camera& camera, const Eigen::Isometry3d& X_FieldCamera,
+                         const render::Sensor& sensor, const std::string& what) {
+    const render::Frame colour = renderer().render(view.scene, camera, X_FieldCamera, sensor, render::Passes::Colour);
+    const render::Frame both = renderer().render(view.scene, camera, X_FieldCamera, sensor, render::Passes::ColourAndLabels);
+    EXPECT_EQ(colour.image.rgb, both.image.rgb) << what;
+  };
   for (const double supersampling : {1.0, 2.0}) {
     for (const auto& [width, height] : {std::pair{320, 240}, std::pair{640, 480}}) {
       robots::CameraParams params = render_test::op2x()->camera();
@@ -213,18 +220,12 @@ TEST(Renderer, ColourFrameIsTheSameWithAndWithoutTheLabelPass) {
       camera.model = render::CameraModel::from_params(params);
       render::Sensor sensor = quiet_sensor(3);
       sensor.config.supersampling = supersampling;
-      const render::Frame colour = renderer().render(view.scene, camera, view.X_FieldCamera, sensor, render::Passes::Colour);
-      const render::Frame both =
-          renderer().render(view.scene, camera, view.X_FieldCamera, sensor, render::Passes::ColourAndLabels);
-      EXPECT_EQ(colour.image.rgb, both.image.rgb) << width << "x" << height << ", supersampling " << supersampling;
+      expect_same(camera, view.X_FieldCamera, sensor,
+                  std::to_string(width) + "x" + std::to_string(height) + ", supersampling " + std::to_string(supersampling));
     }
   }
   const render::Camera overview = render::overview_camera({});
-  const render::Frame colour =
-      renderer().render(view.scene, overview, overview.X_LinkCamera, quiet_sensor(3), render::Passes::Colour);
-  const render::Frame both =
-      renderer().render(view.scene, overview, overview.X_LinkCamera, quiet_sensor(3), render::Passes::ColourAndLabels);
-  EXPECT_EQ(colour.image.rgb, both.image.rgb) << "overview camera";
+  expect_same(overview, overview.X_LinkCamera, quiet_sensor(3), "overview camera");
 }
 
 TEST(Renderer, TwoBallDesignsDiffer) {

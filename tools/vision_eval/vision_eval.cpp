@@ -42,6 +42,9 @@ namespace {
 using nlohmann::json;
 using Clock = std::chrono::steady_clock;
 
+// the timed frame's supersampling: a match camera's, unless its match file sets another
+const double kMatchSupersampling = render::CameraConfig{}.supersampling;
+
 // which ground-truth objects the recalls count, and how near a detection must come
 struct Criteria {
   int ball_min_visible_px = 6;
@@ -219,7 +222,7 @@ int main(int argc, char** argv) {
       // the dataset supersamples half of its images, a match camera (by default) none.
       const render::Frame truth = renderer.render(scene, camera, X_FieldCamera, sensor);
       render::Sensor match_sensor = sensor;
-      match_sensor.config.supersampling = render::CameraConfig{}.supersampling;
+      match_sensor.config.supersampling = kMatchSupersampling;
       const auto render_start = Clock::now();
       double cpu_start = thread_cpu_ms();
       renderer.render(scene, camera, X_FieldCamera, match_sensor, render::Passes::Colour);
@@ -402,7 +405,7 @@ int main(int argc, char** argv) {
           {"statistic", "median per frame, one thread; *_ms wall clock, *_cpu_ms the thread's CPU time"},
           {"width_px", camera_model.width_px()},
           {"height_px", camera_model.height_px()},
-          {"render_supersampling", render::CameraConfig{}.supersampling}}},
+          {"render_supersampling", kMatchSupersampling}}},
         {"effective_config_yaml", YAML::Dump(config::to_yaml(params))}};
     const std::filesystem::path out_path(out_file);
     if (out_path.has_parent_path()) std::filesystem::create_directories(out_path.parent_path());
