@@ -55,11 +55,14 @@ struct TeamMessageInFlight {
   std::vector<std::uint8_t> bytes;
 };
 
-// seconds spent in each part of the loop: wall time on the main thread, except for the camera
-// work (CPU time summed over the threads that did it, beside the loop)
+// seconds spent in each part of the loop: wall time on the main thread, except for the work beside
+// the loop (CPU time summed over the threads that did it): cameras, video and the control ticks' CPU
 struct TimeProfile {
   double physics_s = 0.0;
+  /// The main thread handing out the control ticks and waiting for the ones not done when due.
   double agent_s = 0.0;
+  /// CPU time of the control ticks, summed over the threads that ran them.
+  double agent_cpu_s = 0.0;
   double perception_s = 0.0;
   double referee_s = 0.0;
   /// The main thread at camera frames' delivery: waiting for their jobs, or running queued ones.
@@ -398,7 +401,33 @@ nlohmann::json run_match(const MatchConfig& match, const RunOptions& options) {
   std::vector<robots::JointSensorData> joint_sensors(slots.size());
   std::vector<std::optional<robots::ImuData>> imus(slots.size());
   std::vector<robots::JointRequest> requests(slots.size());
+  std::vector<double> tick_cpu_s(slots.size(), 0.0);
   std::vector<WorkerPool::Handle> ticks(slots.size());
+  // The control ticks of one agent period run beside the physics steps until their requests are
+  // due at the servos (sent + the command latency): the requests reach the world stamped with
+  // the tick's time, so the steps see them exactly when they would have without the overlap.
+  std::optional<robots::TimeUs> ticks_sent_us;
+  auto hand_over_requests = [&](bool all) {
+    if (!ticks_sent_us) return;
+    const Stopwatch watch(&profile.agent_s);
+    bool pending = false;
+    for (std::size_t i = 0; i < slots.size(); ++i) {
+      if (!ticks[i]) continue;
+      const int robot = static_cast<int>(i);
+      const robots::TimeUs due_us = *ticks_sent_us + world.robot_model(robot).latency().joint_command_latency_us;
+      if (!all && world.time_us() < due_us) {
+        pending = true;
+        continue;
+      }
+      pool->wait(ticks[i]);
+      ticks[i].reset();
+      profile.agent_cpu_s += tick_cpu_s[i];
+      world.command(robot, requests[i], *ticks_sent_us);
+    }
+    if (pending) return;
+    route_team_messages(*ticks_sent_us);
+    ticks_sent_us.reset();
+  };
 
   const robots::TimeUs end_us = robots::from_seconds(match.duration_s);
   const robots::TimeUs period_us = match.agent_period_us;
@@ -412,6 +441,7 @@ nlohmann::json run_match(const MatchConfig& match, const RunOptions& options) {
     while (world.time_us() < end_us && !(ref && ref->finished()) && !(push_recovery && push_recovery->done()) &&
            !(getup && getup->done()) && !(kicks && kicks->done())) {
       if (world.time_us() % period_us == 0) {
+        hand_over_requests(true);
         if (ref) {
           const Stopwatch watch(&profile.referee_s);
           apply(ref->step(world.ground_truth()), match, world);
@@ -462,15 +492,15 @@ nlohmann::json run_match(const MatchConfig& match, const RunOptions& options) {
             joint_sensors[i] = world.joint_sensors(static_cast<int>(i));
             imus[i] = world.imu(static_cast<int>(i));
             ticks[i] = pool->submit(
-                [&, i, now_us](int) { requests[i] = slots[i].controller->tick(now_us, joint_sensors[i], imus[i]); },
+                [&, i, now_us](int) {
+                  const double start_s = thread_cpu_s();
+                  requests[i] = slots[i].controller->tick(now_us, joint_sensors[i], imus[i]);
+                  tick_cpu_s[i] = thread_cpu_s() - start_s;
+                },
                 WorkerPool::Priority::urgent);
           }
-          for (std::size_t i = 0; i < slots.size(); ++i) {
-            pool->wait(ticks[i]);
-            world.command(static_cast<int>(i), requests[i]);
-          }
+          ticks_sent_us = now_us;
         }
-        route_team_messages(world.time_us());
       }
       // camera frames exposed now: one snapshot for all of them
       const bool video_due = video && video->frame_due(world.time_us());
@@ -483,6 +513,7 @@ nlohmann::json run_match(const MatchConfig& match, const RunOptions& options) {
         if (video_due) video->expose(truth, *pool);
       }
       if (video) video->write_finished(*pool, false, &profile.video_cpu_s);
+      hand_over_requests(false);
       {
         const Stopwatch watch(&profile.physics_s);
         world.step();
@@ -507,6 +538,7 @@ nlohmann::json run_match(const MatchConfig& match, const RunOptions& options) {
         }
       }
     }
+    hand_over_requests(true);
     const world::GroundTruth gt = world.ground_truth();
     for (std::size_t i = 0; i < slots.size(); ++i) slots[i].stats.update(gt, static_cast<int>(i), true);
     if (video) video->finish(*pool, &profile.video_cpu_s);
@@ -536,6 +568,7 @@ nlohmann::json run_match(const MatchConfig& match, const RunOptions& options) {
   // their vision networks, video: the overview camera) as CPU time summed over the threads
   result["time_profile_s"] = {{"physics", profile.physics_s},
                               {"agent", profile.agent_s},
+                              {"agent_cpu", profile.agent_cpu_s},
                               {"perception_oracle", profile.perception_s},
                               {"render", profile.cameras.render_cpu_s},
                               {"network", profile.cameras.network_cpu_s},

@@ -15,8 +15,9 @@ struct RunOptions {
   std::filesystem::path out_dir;
   std::filesystem::path robots_dir;
   bool progress = false;  ///< a progress line on stderr
-  /// Threads for the robots' control ticks and camera frames (physics runs on the calling one,
-  /// which counts); the result does not depend on it.
+  /// Threads for the robots' control ticks (which run beside the physics steps until their
+  /// requests are due at the servos) and camera frames (physics runs on the calling thread, which
+  /// counts); the result does not depend on it.
   int threads = 1;
   /// With a path: an MP4 video of the overview camera (MatchConfig::video).
   std::filesystem::path video_file;

@@ -14,6 +14,7 @@
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 
 #include <cmath>
+#include <stdexcept>
 
 namespace world {
 
@@ -295,6 +296,18 @@ void World::set_robot_state(int robot, const Eigen::Isometry3d& X_FieldTrunk, co
 
 void World::command(int robot, const robots::JointRequest& request) {
   impl_->robots.at(robot)->command(impl_->time_us, request);
+}
+
+void World::command(int robot, const robots::JointRequest& request, robots::TimeUs sent_us) {
+  HumanoidBody& body = *impl_->robots.at(robot);
+  const robots::TimeUs now_us = impl_->time_us;
+  // the last step began at now - step; had the request arrived by then, that step missed it
+  const robots::TimeUs arrival_us = sent_us + body.model().latency().joint_command_latency_us;
+  if (sent_us > now_us || (now_us > 0 && arrival_us <= now_us - step_us()))
+    throw std::logic_error("World::command: a request sent at " + std::to_string(sent_us) + " us, due at " +
+                           std::to_string(arrival_us) + " us, handed over at " + std::to_string(now_us) +
+                           " us: too late for the step it is due at");
+  body.command(sent_us, request);
 }
 
 robots::JointSensorData World::joint_sensors(int robot) { return impl_->robots.at(robot)->joint_sensors(impl_->time_us); }

@@ -68,6 +68,10 @@ class World {
 
   /// Queues a joint request for `robot`; its servos act on it after the command latency.
   void command(int robot, const robots::JointRequest& request);
+  /// The same for a request sent at `sent_us` (at most now) that the caller hands over only now:
+  /// its arrival, `sent_us` + the command latency, must not have passed a step already taken
+  /// (std::logic_error otherwise), so the servos see it when they would have.
+  void command(int robot, const robots::JointRequest& request, robots::TimeUs sent_us);
   /// Servo readings as delivered now (sampled one sensor latency ago).
   robots::JointSensorData joint_sensors(int robot);
   /// The newest IMU sample delivered by now, if any.

@@ -34,8 +34,8 @@ matches::Overrides short_game(double duration_s) {
   return o;
 }
 
-nlohmann::json run(const fs::path& file, const matches::Overrides& o, const fs::path& out) {
-  matches::RunOptions options{file, out, robots::RobotModel::default_robots_dir(), false, 1, {}};
+nlohmann::json run(const fs::path& file, const matches::Overrides& o, const fs::path& out, int threads = 1) {
+  matches::RunOptions options{file, out, robots::RobotModel::default_robots_dir(), false, threads, {}};
   return matches::run_match(matches::load_match(file, o), options);
 }
 
@@ -50,7 +50,8 @@ nlohmann::json without_wall_time(nlohmann::json r) {
 
 TEST(SoccerMatch, ShortOracleGameIsPlayedWalkedAndRepeatsBitForBit) {
   const nlohmann::json a = run(kOracle, short_game(13.0), ScratchDir("a"));
-  const nlohmann::json b = run(kOracle, short_game(13.0), ScratchDir("b"));
+  // the control ticks run beside the physics steps on a second thread: the same game
+  const nlohmann::json b = run(kOracle, short_game(13.0), ScratchDir("b"), 2);
   EXPECT_EQ(without_wall_time(a).dump(), without_wall_time(b).dump());
 
   ASSERT_EQ(a["robots"].size(), 4u);
@@ -66,7 +67,7 @@ TEST(SoccerMatch, ShortOracleGameIsPlayedWalkedAndRepeatsBitForBit) {
   }
   // in READY every robot walks from the touch line towards its kick-off position
   EXPECT_GT(distance_m, 4.0);
-  for (const char* part : {"physics", "agent", "perception_oracle", "render", "network", "referee"})
+  for (const char* part : {"physics", "agent", "agent_cpu", "perception_oracle", "render", "network", "referee"})
     EXPECT_TRUE(a["time_profile_s"].contains(part)) << part;
   EXPECT_EQ(a["game"]["period"], "first_half");
 }

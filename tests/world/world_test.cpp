@@ -288,6 +288,40 @@ TEST(World, ImuForgetsTheOldPoseWhenTheRobotIsPlacedAgain) {
   EXPECT_NEAR(first->linear_acceleration_mps2.z(), 9.81, 0.5);
 }
 
+TEST(World, ARequestHandedOverLateWithItsSendTimeActsWhenItWouldHave) {
+  // the match runner hands a control tick's request over only when it is due at the servos
+  const auto& m = *op2x();
+  const int a = m.actuated_index(m.joint_index("head_pitch"));
+  world::World on_time(world::WorldSpec{}, 4), late(world::WorldSpec{}, 4);
+  for (world::World* w : {&on_time, &late}) {
+    w->add_robot(op2x(), 0, 1, {-2, 0, 0, 0});
+    run(*w, 0.1);
+  }
+  robots::JointRequest request{m.standing_pose_rad(), std::vector<double>(m.actuated_joints().size(), 1.0)};
+  request.position_rad[a] += 0.5;
+  const robots::TimeUs sent_us = on_time.time_us();
+  on_time.command(0, request);
+  const int latency_steps = m.latency().joint_command_latency_us / late.step_us();
+  ASSERT_GE(latency_steps, 2);
+  for (int i = 0; i < latency_steps; ++i) {
+    on_time.step();
+    late.step();
+  }
+  late.command(0, request, sent_us);
+  run(on_time, 0.2);
+  run(late, 0.2);
+  const double q_on_time = on_time.ground_truth().robots[0].joint_position_rad[m.actuated_joints()[a]];
+  EXPECT_GT(q_on_time, m.standing_pose_rad()[a] + 0.3);
+  EXPECT_EQ(q_on_time, late.ground_truth().robots[0].joint_position_rad[m.actuated_joints()[a]]);
+  // one step later the servos would already have missed it
+  world::World too_late(world::WorldSpec{}, 4);
+  too_late.add_robot(op2x(), 0, 1, {-2, 0, 0, 0});
+  const robots::TimeUs early_us = too_late.time_us();
+  for (int i = 0; i <= latency_steps; ++i) too_late.step();
+  EXPECT_THROW(too_late.command(0, request, early_us), std::logic_error);
+  EXPECT_THROW(too_late.command(0, request, too_late.time_us() + 1), std::logic_error);
+}
+
 TEST(World, BadRequestsAreRejected) {
   world::World w(world::WorldSpec{}, 10);
   w.add_robot(op2x(), 0, 1, {-2, 0, 0, 0});
