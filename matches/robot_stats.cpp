@@ -4,6 +4,18 @@
 
 namespace matches {
 
+namespace {
+
+// the way the trunk's top went: front, back, left or right of the trunk's own frame
+const char* fall_direction(const Eigen::Isometry3d& X_FieldTrunk) {
+  const Eigen::Vector3d up_trunk = X_FieldTrunk.linear().transpose() * Eigen::Vector3d::UnitZ();
+  // the field's up seen from the trunk leans opposite to the trunk's fall
+  if (std::abs(up_trunk.x()) >= std::abs(up_trunk.y())) return up_trunk.x() < 0.0 ? "front" : "back";
+  return up_trunk.y() < 0.0 ? "left" : "right";
+}
+
+}  // namespace
+
 void RobotStats::update(const world::GroundTruth& truth, int robot, bool measuring,
                         const std::optional<Eigen::Vector3d>& commanded_mps, bool in_play) {
   const robots::TimeUs now_us = truth.time_us;
@@ -27,6 +39,9 @@ void RobotStats::update(const world::GroundTruth& truth, int robot, bool measuri
   previous_us_ = now_us;
   min_trunk_height_m_ = std::min(min_trunk_height_m_, r.X_FieldTrunk.translation().z());
   max_tilt_rad_ = std::max(max_tilt_rad_, r.tilt_rad);
+  for (const auto& contact : truth.robot_contacts)
+    if (contact.robot_a == robot || contact.robot_b == robot) last_robot_contact_us_ = now_us;
+  if (r.touching_ball) last_ball_touch_us_ = now_us;
   const bool down = is_down(r);
   if (!fallen_) {
     if (!down) return;
@@ -42,7 +57,15 @@ void RobotStats::update(const world::GroundTruth& truth, int robot, bool measuri
         const double d = (truth.robots[i].X_FieldTrunk.translation().head<2>() - xy).norm();
         if (nearest.is_null() || d < nearest.get<double>()) nearest = d;
       }
-      fall_log_.push_back({{"time_s", robots::to_seconds(now_us)}, {"nearest_robot_m", nearest}});
+      const auto since = [now_us](robots::TimeUs then_us) {
+        return then_us >= 0 && now_us - then_us <= kFallContextWindow_us ? nlohmann::json(robots::to_seconds(now_us - then_us))
+                                                                          : nlohmann::json();
+      };
+      fall_log_.push_back({{"time_s", robots::to_seconds(now_us)},
+                           {"nearest_robot_m", nearest},
+                           {"robot_contact_s_before", since(last_robot_contact_us_)},
+                           {"ball_touch_s_before", since(last_ball_touch_us_)},
+                           {"direction", fall_direction(r.X_FieldTrunk)}});
     }
     return;
   }

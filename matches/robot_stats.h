@@ -20,6 +20,8 @@ constexpr double kRelocation_m = 0.3;
 /// It is up again once upright on its feet for this long.
 constexpr double kUprightTilt_rad = 0.5;
 constexpr robots::TimeUs kUprightFor_us = 500'000;
+/// A fall's record names contacts with other robots and the ball up to this long before it.
+constexpr robots::TimeUs kFallContextWindow_us = 5'000'000;
 
 class RobotStats {
  public:
@@ -38,10 +40,14 @@ class RobotStats {
  private:
   bool fallen_ = false;
   int falls_ = 0;
-  // per fall: when (s) and how far the nearest other robot's trunk was (m; none without one),
-  // to tell falls of the gait from collisions
+  // per fall: when (s), how far the nearest other robot's trunk was (m; none without one), how
+  // long before the robot last touched another robot and the ball (s; none within
+  // kFallContextWindow_us), and which way the trunk went down: to tell falls of the gait from
+  // collisions and from stepping on the ball
   nlohmann::json fall_log_ = nlohmann::json::array();
   robots::TimeUs upright_since_us_ = -1;
+  robots::TimeUs last_robot_contact_us_ = -1;
+  robots::TimeUs last_ball_touch_us_ = -1;
   double min_trunk_height_m_ = 1e9;
   double max_tilt_rad_ = 0.0;
   // walked distance in the robot's own heading frame, and turned angle, over the window

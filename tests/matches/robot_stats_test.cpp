@@ -27,6 +27,51 @@ TEST(RobotStats, EachFallIsLoggedWithTheNearestOtherRobot) {
   EXPECT_NEAR(log[0]["nearest_robot_m"].get<double>(), 0.5, 1e-12) << "the robot 0.5 m away, not the one 5 m away";
 }
 
+TEST(RobotStats, AFallNamesTheLastContactsBeforeItAndItsDirection) {
+  world::GroundTruth truth;
+  truth.robots = {standing_at(0.0, 0.0), standing_at(0.6, 0.0), standing_at(5.0, 0.0)};
+  matches::RobotStats stats, other;
+  for (int tick = 0; tick <= 100; ++tick) {
+    truth.time_us = tick * 10'000;
+    truth.robot_contacts.clear();
+    if (tick == 10) truth.robot_contacts.push_back({1, 0, Eigen::Vector3d(0.3, 0, 0.1)});   // robot 1 touches robot 0
+    if (tick == 20) truth.robot_contacts.push_back({1, 2, Eigen::Vector3d(3.0, 0, 0.1)});   // not robot 0
+    truth.robots[0].touching_ball = tick == 80;
+    if (tick == 100) {
+      // trunk pitched 1.2 rad forward: lying face down
+      truth.robots[0].X_FieldTrunk.linear() = Eigen::AngleAxisd(1.2, Eigen::Vector3d::UnitY()).toRotationMatrix();
+      truth.robots[0].tilt_rad = 1.2;
+    }
+    stats.update(truth, 0, true);
+    other.update(truth, 2, true);
+  }
+  const nlohmann::json log = stats.to_json()["fall_log"];
+  ASSERT_EQ(log.size(), 1u);
+  EXPECT_NEAR(log[0]["robot_contact_s_before"].get<double>(), 0.9, 1e-9);
+  EXPECT_NEAR(log[0]["ball_touch_s_before"].get<double>(), 0.2, 1e-9);
+  EXPECT_EQ(log[0]["direction"], "front");
+  EXPECT_EQ(other.falls(), 0);
+}
+
+TEST(RobotStats, AFallLongAfterTheLastContactNamesNone) {
+  world::GroundTruth truth;
+  truth.robots = {standing_at(0.0, 0.0), standing_at(0.6, 0.0)};
+  truth.robot_contacts = {{0, 1, Eigen::Vector3d(0.3, 0, 0.1)}};
+  matches::RobotStats stats;
+  stats.update(truth, 0, true);
+  truth.robot_contacts.clear();
+  truth.time_us = matches::kFallContextWindow_us + 10'000;
+  // rolled 1.3 rad to its left
+  truth.robots[0].X_FieldTrunk.linear() = Eigen::AngleAxisd(-1.3, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  truth.robots[0].tilt_rad = 1.3;
+  stats.update(truth, 0, true);
+  const nlohmann::json log = stats.to_json()["fall_log"];
+  ASSERT_EQ(log.size(), 1u);
+  EXPECT_TRUE(log[0]["robot_contact_s_before"].is_null());
+  EXPECT_TRUE(log[0]["ball_touch_s_before"].is_null());
+  EXPECT_EQ(log[0]["direction"], "left");
+}
+
 TEST(RobotStats, AFallWithNoOtherRobotHasNoNearestDistance) {
   world::GroundTruth truth;
   truth.robots = {standing_at(0.0, 0.0)};
