@@ -43,7 +43,10 @@ struct OraclePerception::View {
 
 OraclePerception::OraclePerception(const robots::FieldSpec& field, const robots::RobotModel& model, int robot_index,
                                    const OraclePerceptionParams& params, robots::Random random)
-    : params_(params), robot_index_(robot_index), random_(std::move(random)) {
+    : params_(params),
+      robot_index_(robot_index),
+      camera_(model.camera().width_px, model.camera().height_px, model.camera().diagonal_fov_rad),
+      random_(std::move(random)) {
   const robots::CameraParams& camera = model.camera();
   const robots::Frame& frame = model.frames().at(static_cast<std::size_t>(model.frame_index(camera.frame)));
   camera_link_ = frame.link;
@@ -129,6 +132,11 @@ agent::VisionPercepts OraclePerception::percepts(const world::GroundTruth& truth
   agent::VisionPercepts out;
   out.valid = true;
   out.stamp_us = truth.time_us;
+  // the robot frame in 3D: on the ground below the trunk
+  Eigen::Isometry3d X_RobotField = Eigen::Isometry3d::Identity();
+  X_RobotField.linear().topLeftCorner<2, 2>() = view.X_RobotField.linear();
+  X_RobotField.translation().head<2>() = view.X_RobotField.translation();
+  out.view_m = robots::ground_footprint(camera_, X_RobotField * X_FieldCamera, params_.robot.max_range_m);
   // a candidate in view and not hidden becomes a percept unless missed
   auto object = [&](const OracleObjectParams& kind, const Eigen::Vector3d& p_Field, double confidence,
                     std::vector<agent::ObjectPercept>* into) {

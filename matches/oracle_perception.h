@@ -18,6 +18,7 @@
 #pragma once
 
 #include "agent/representations/vision.h"
+#include "robots/camera/camera_model.h"
 #include "robots/config/config.h"
 #include "robots/field/field_spec.h"
 #include "robots/model/robot_model.h"
@@ -109,6 +110,7 @@ class OraclePerception {
   int width_px_;
   int height_px_;
   double focal_px_;
+  robots::CameraModel camera_;  ///< the same pinhole, for the frame's ground footprint
   double frame_period_us_;
   robots::Random random_;
   std::vector<Eigen::Vector2d> line_points_m_;  ///< sampled once, field frame

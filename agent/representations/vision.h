@@ -33,6 +33,10 @@ struct VisionPercepts {
   std::vector<Eigen::Vector2d> field_boundary_m;
   /// Centres of the penalty marks and the centre mark, when perception detects them.
   std::vector<ObjectPercept> penalty_marks;
+  /// The ground the frame looked at, robot frame, m: the image border projected on the ground
+  /// out to the range robots are found at (robots/camera: ground_footprint). What lies inside
+  /// and was not seen was not there; empty when not known.
+  std::vector<Eigen::Vector2d> view_m;
 };
 
 /// The percepts by kind, as the vision pipeline (agent/vision) fills them.

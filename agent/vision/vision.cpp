@@ -47,6 +47,7 @@ VisionPercepts Vision::percepts_from(NetworkOutput output, robots::TimeUs stamp_
   VisionPercepts percepts;
   percepts.valid = true;
   percepts.stamp_us = stamp_us;
+  percepts.view_m = robots::ground_footprint(camera_, X_RobotCamera, params_.view_range_m);
   const std::array<const PeakParams*, kNumHeatmapClasses> peak_params{&params_.ball, &params_.goalpost,
                                                                       &params_.robot};
   const std::array<std::vector<ObjectPercept>*, kNumHeatmapClasses> targets{&percepts.balls, &percepts.goalposts,

@@ -91,6 +91,9 @@ struct VisionParams {
   double ball_radius_m = 0.1125;
   /// Percepts farther than this on the ground are dropped (m).
   double max_range_m = 14.0;
+  /// The frame's ground footprint (VisionPercepts::view_m) reaches this far (m): about the range
+  /// the network finds robots at (docs/vision.md).
+  double view_range_m = 6.0;
 
   template <class V>
   void visit(V& v) {
@@ -102,6 +105,7 @@ struct VisionParams {
     v("field_obstacles", field_obstacles);
     v("ball_radius_m", ball_radius_m, config::Range{0.01, 1.0});
     v("max_range_m", max_range_m, config::Range{0.5, 100.0});
+    v("view_range_m", view_range_m, config::Range{0.1, 100.0});
   }
 };
 

@@ -1,8 +1,12 @@
 // Obstacles: other robots seen by vision, tracked in the robot frame. Each tick the tracks move
-// by the inverse odometry delta and lose confidence; a robot percept updates the nearest track
-// within the association gate (a low-pass on its position) or starts a new one. Tracks that fade
-// out or have not been seen for too long are dropped. Teammates' reported poses are added as
-// obstacles too, so a robot also avoids a teammate it cannot see.
+// by the inverse odometry delta and lose a little confidence (the robot may walk away); a robot
+// percept updates the nearest track within the association gate (a low-pass on its position) or
+// starts a new one. A track inside a frame's view (VisionPercepts::view_m) that no percept of
+// that frame matched loses more: it was looked at and not there. So a robot remembers an
+// obstacle it turned its head from, or came too close to see (below the image), and forgets one
+// it looks at and does not find. Tracks that fade out or have not been seen for too long are
+// dropped. Teammates' reported poses are added as obstacles too, so a robot also avoids a
+// teammate it cannot see.
 //
 // Reads: VisionPercepts (robots), odometry delta, RobotPose, TeamModel. Provides: ObstacleModel.
 #pragma once
@@ -22,10 +26,12 @@ struct ObstacleTrackerParams {
   double association_gate_m = 0.7;
   /// Weight of a new percept in the track's position (0..1).
   double position_gain = 0.4;
-  /// Confidence of a new track, added per sighting, and lost per second unseen.
+  /// Confidence of a new track, added per sighting, lost per second in any case, and lost per
+  /// frame that had the track in view and did not see it.
   double initial_confidence = 0.4;
   double confidence_per_sighting = 0.25;
-  double decay_per_s = 0.3;
+  double decay_per_s = 0.1;
+  double missed_in_view = 0.03;
   /// Tracks below this confidence, or unseen this long (s), are dropped.
   double min_confidence = 0.1;
   double timeout_s = 5.0;
@@ -42,6 +48,7 @@ struct ObstacleTrackerParams {
     v("initial_confidence", initial_confidence, config::Range{0.0, 1.0});
     v("confidence_per_sighting", confidence_per_sighting, config::Range{0.0, 1.0});
     v("decay_per_s", decay_per_s, config::Range{0.0, 10.0});
+    v("missed_in_view", missed_in_view, config::Range{0.0, 1.0});
     v("min_confidence", min_confidence, config::Range{0.0, 1.0});
     v("timeout_s", timeout_s, config::Range{0.1, 120.0});
     v("max_obstacles", max_obstacles, config::Range{1, 64});

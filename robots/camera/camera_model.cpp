@@ -112,4 +112,44 @@ std::optional<Eigen::Vector3d> pixel_to_plane(const CameraModel& camera, const E
   return ray.origin_m + t * ray.direction;
 }
 
+std::vector<Eigen::Vector2d> ground_footprint(const CameraModel& camera, const Eigen::Isometry3d& X_FCamera,
+                                              double max_range_m, int samples_per_edge) {
+  const double w = camera.width_px(), h = camera.height_px();
+  const Eigen::Vector2d corners[] = {{0.0, 0.0}, {w, 0.0}, {w, h}, {0.0, h}};
+  const Eigen::Vector2d foot_m = X_FCamera.translation().head<2>();
+  std::vector<Eigen::Vector2d> polygon;
+  bool sees_ground = false;
+  for (int edge = 0; edge < 4; ++edge)
+    for (int k = 0; k < samples_per_edge; ++k) {
+      const Eigen::Vector2d uv =
+          corners[edge] + (corners[(edge + 1) % 4] - corners[edge]) * (static_cast<double>(k) / samples_per_edge);
+      const CameraRay ray = pixel_ray(camera, X_FCamera, uv);
+      const Eigen::Vector2d heading = ray.direction.head<2>();
+      if (ray.direction.z() < 0.0) {
+        sees_ground = true;
+        const Eigen::Vector3d ground_m = ray.origin_m + (-ray.origin_m.z() / ray.direction.z()) * ray.direction;
+        if ((ground_m.head<2>() - foot_m).norm() <= max_range_m) {
+          polygon.push_back(ground_m.head<2>());
+          continue;
+        }
+      }
+      // straight down or up leaves no heading: such a ray adds no point
+      if (heading.norm() > 1e-9) polygon.push_back(foot_m + max_range_m * heading.normalized());
+    }
+  if (!sees_ground) polygon.clear();
+  return polygon;
+}
+
+bool footprint_contains(const std::vector<Eigen::Vector2d>& footprint, const Eigen::Vector2d& p) {
+  bool inside = false;
+  for (std::size_t i = 0, j = footprint.size() - 1; i < footprint.size(); j = i++) {
+    const Eigen::Vector2d& a = footprint[i];
+    const Eigen::Vector2d& b = footprint[j];
+    // an edge the horizontal line through p crosses, to the right of p
+    if ((a.y() > p.y()) != (b.y() > p.y()) && p.x() < a.x() + (p.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y()))
+      inside = !inside;
+  }
+  return inside;
+}
+
 }  // namespace robots

@@ -18,6 +18,7 @@
 #include <Eigen/Geometry>
 
 #include <optional>
+#include <vector>
 
 namespace robots {
 
@@ -80,5 +81,14 @@ CameraRay pixel_ray(const CameraModel& camera, const Eigen::Isometry3d& X_FCamer
 /// if it does not.
 std::optional<Eigen::Vector3d> pixel_to_plane(const CameraModel& camera, const Eigen::Isometry3d& X_FCamera,
                                               const Eigen::Vector2d& uv_px, double height_m = 0.0);
+/// The ground (z_F = 0) the image covers out to `max_range_m` from the camera's foot point: the
+/// image border, `samples_per_edge` points per edge, projected onto the ground; border rays that
+/// miss it, or meet it farther out, end at that range along their heading. A polygon in the
+/// order of the border (clockwise in the image), (x, y) of frame F; empty when the whole border
+/// looks away from the ground (upwards).
+std::vector<Eigen::Vector2d> ground_footprint(const CameraModel& camera, const Eigen::Isometry3d& X_FCamera,
+                                              double max_range_m, int samples_per_edge = 8);
+/// Whether `p` lies inside a footprint (even-odd rule; any simple polygon).
+bool footprint_contains(const std::vector<Eigen::Vector2d>& footprint, const Eigen::Vector2d& p);
 
 }  // namespace robots

@@ -67,5 +67,43 @@ TEST(ObstacleTracker, ATeammatesReportReplacesItsVisionTrack) {
   EXPECT_TRUE(model.obstacles[1].teammate);
 }
 
+// a frame that looked at the ground ahead (x 0.5..4 m, |y| < 1.5 m) and saw the robots given
+VisionPercepts looking_ahead(robots::TimeUs t_us, const std::vector<Eigen::Vector2d>& robots_robot) {
+  VisionPercepts v;
+  v.valid = true;
+  v.stamp_us = t_us;
+  v.view_m = {{0.5, 1.5}, {4.0, 1.5}, {4.0, -1.5}, {0.5, -1.5}};
+  for (const auto& r : robots_robot) v.robots.push_back({r, Eigen::Vector2d::Zero(), 0.8});
+  return v;
+}
+
+// how long a robot at `where` (robot frame), tracked for 1 s, stays an obstacle the behaviour
+// avoids (confidence >= 0.4) once the frames, which still look ahead, stop seeing it
+double remembered_s(const Eigen::Vector2d& where) {
+  ObstacleTracker tracker;
+  robots::TimeUs t = 0;
+  for (int tick = 0; tick < 100; ++tick) {
+    tracker.predict(0.01, Pose2(), t += 10'000);
+    if (tick % 3 == 0) tracker.update(looking_ahead(t, {where}));
+  }
+  for (int tick = 0; tick < 1000; ++tick) {
+    tracker.predict(0.01, Pose2(), t += 10'000);
+    if (tick % 3 == 0) tracker.update(looking_ahead(t, {}));
+    if (tracker.tracks().empty() || tracker.tracks().front().confidence < 0.4) return tick * 0.01;
+  }
+  return 10.0;
+}
+
+TEST(ObstacleTracker, ARobotLookedAtAndNotSeenIsForgottenOneOutOfViewIsRemembered) {
+  const double in_view_s = remembered_s({2.0, 0.0});
+  const double below_the_image_s = remembered_s({0.3, 0.0});  // too close for the camera to see
+  const double beside_s = remembered_s({1.0, 2.0});           // left of where the head looks
+  EXPECT_LT(in_view_s, 1.0);
+  EXPECT_GT(below_the_image_s, 3.0);
+  EXPECT_GT(beside_s, 3.0);
+  // but not for ever: an unseen track still fades
+  EXPECT_LT(below_the_image_s, 6.0);
+}
+
 }  // namespace
 }  // namespace agent

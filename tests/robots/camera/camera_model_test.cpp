@@ -2,9 +2,11 @@
 
 #include "robots/config/config.h"
 #include "robots/model/robot_model.h"
+#include "robots/random/random.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace {
@@ -106,6 +108,53 @@ TEST(CameraModel, PixelGroundPixelRoundTripInTheRobotFrame) {
       }
     }
   EXPECT_LT(worst_px, 1e-6);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(CameraModel, GroundFootprintHoldsWhatTheImageSeesOnTheGround) {
+  const CameraModel m = head_model();
+  Eigen::Isometry3d X_RobotCamera = Eigen::Isometry3d::Identity();
+  X_RobotCamera.linear() = (Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitZ()) *   // looking left of ahead
+                            Eigen::AngleAxisd(0.6, Eigen::Vector3d::UnitY()))    // and down
+                               .toRotationMatrix();
+  X_RobotCamera.translation() = Eigen::Vector3d(0.0, 0.0, 1.2);
+  const double range_m = 6.0;
+  const std::vector<Eigen::Vector2d> footprint = robots::ground_footprint(m, X_RobotCamera, range_m);
+  ASSERT_EQ(footprint.size(), 32u);
+  // every ground point in the image within range is inside; those out of the image are not
+  robots::Random random(3, "footprint");
+  int inside_in_view = 0, in_view = 0, outside_out_of_view = 0, out_of_view = 0;
+  for (int i = 0; i < 4000; ++i) {
+    const Eigen::Vector2d p(random.uniform(-7.0, 7.0), random.uniform(-7.0, 7.0));
+    if (p.norm() > range_m - 0.05) continue;
+    const auto uv = robots::project_point(m, X_RobotCamera, {p.x(), p.y(), 0.0});
+    const bool seen = uv && m.in_image(*uv);
+    // a border sampled at 8 points per edge cuts corners of the curved (distorted) outline
+    const auto near_border = [&] {
+      if (!uv) return false;
+      return std::min({uv->x(), m.width_px() - uv->x(), uv->y(), m.height_px() - uv->y()}) < 4.0;
+    };
+    if (near_border()) continue;
+    if (seen) {
+      ++in_view;
+      inside_in_view += robots::footprint_contains(footprint, p);
+    } else {
+      ++out_of_view;
+      outside_out_of_view += !robots::footprint_contains(footprint, p);
+    }
+  }
+  ASSERT_GT(in_view, 100);
+  ASSERT_GT(out_of_view, 500);
+  EXPECT_EQ(inside_in_view, in_view);
+  EXPECT_EQ(outside_out_of_view, out_of_view);
+  // looking up at the sky: no ground at all
+  Eigen::Isometry3d up = X_RobotCamera;
+  up.linear() = Eigen::AngleAxisd(-1.2, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  EXPECT_TRUE(robots::ground_footprint(m, up, range_m).empty());
+  EXPECT_FALSE(robots::footprint_contains({}, Eigen::Vector2d(1.0, 0.0)));
 }
 
 }  // namespace
