@@ -30,8 +30,12 @@ struct ObstacleTrackerParams {
   /// frame that had the track in view and did not see it.
   double initial_confidence = 0.4;
   double confidence_per_sighting = 0.25;
-  double decay_per_s = 0.1;
-  double missed_in_view = 0.03;
+  /// With 0.1 and 0.03 (a robot out of view remembered ~5 s, one in view and not seen forgotten
+  /// in 0.6 s) vision games fell more: seeds 1 and 2, 32 and 25 falls against 17 and 19, all
+  /// but one within 2 s of touching another robot (2026-12-23). Remembered robots that moved on
+  /// bend the walk around places where nobody stands.
+  double decay_per_s = 0.3;
+  double missed_in_view = 0.0;
   /// Tracks below this confidence, or unseen this long (s), are dropped.
   double min_confidence = 0.1;
   double timeout_s = 5.0;

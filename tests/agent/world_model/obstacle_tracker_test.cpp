@@ -80,7 +80,10 @@ VisionPercepts looking_ahead(robots::TimeUs t_us, const std::vector<Eigen::Vecto
 // how long a robot at `where` (robot frame), tracked for 1 s, stays an obstacle the behaviour
 // avoids (confidence >= 0.4) once the frames, which still look ahead, stop seeing it
 double remembered_s(const Eigen::Vector2d& where) {
-  ObstacleTracker tracker;
+  ObstacleTrackerParams params;
+  params.decay_per_s = 0.1;
+  params.missed_in_view = 0.03;
+  ObstacleTracker tracker(params);
   robots::TimeUs t = 0;
   for (int tick = 0; tick < 100; ++tick) {
     tracker.predict(0.01, Pose2(), t += 10'000);
