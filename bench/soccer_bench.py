@@ -61,12 +61,19 @@ def summarise(match, results):
     rtf = [r["real_time_factor"] for r in ok]
     print(f"  goals per game (mean): {statistics.mean(goals):.2f}")
     print(f"  falls per robot per 5 min (mean): {statistics.mean(falls):.2f}")
+    # the fall log names the last touch of another robot: collisions against falls of the gait
+    logged = [f for r in ok for x in r["robots"] for f in x.get("fall_log", [])]
+    after_contact = sum(1 for f in logged if f.get("robot_contact_s_before") is not None and f["robot_contact_s_before"] < 2.0)
+    if logged:
+        print(f"  falls within 2 s of touching another robot: {after_contact} of {len(logged)}")
     print(f"  median localization error (median of robots): {statistics.median(loc) if loc else float('nan'):.3f} m")
     print(f"  real-time factor (mean): {statistics.mean(rtf):.2f}")
     profile = {}
     for r in ok:
         for part, s in r["time_profile_s"].items():
-            profile[part] = profile.get(part, 0.0) + s
+            # the ticks' CPU overlaps the main thread's parts; it is no share of the loop
+            if part != "agent_cpu":
+                profile[part] = profile.get(part, 0.0) + s
     total = sum(profile.values()) or 1.0
     print("  time: " + ", ".join(f"{p} {100.0 * s / total:.0f} %" for p, s in sorted(profile.items(), key=lambda x: -x[1])))
     if match == "2v2_vs_baseline":
