@@ -386,6 +386,12 @@ nlohmann::json run_match(const MatchConfig& match, const RunOptions& options) {
     }
   };
 
+  // what the control ticks read and write (they may still run when an exception leaves the loop)
+  std::vector<robots::JointSensorData> joint_sensors(slots.size());
+  std::vector<std::optional<robots::ImuData>> imus(slots.size());
+  std::vector<robots::JointRequest> requests(slots.size());
+  std::vector<double> tick_cpu_s(slots.size(), 0.0);
+  std::vector<WorkerPool::Handle> ticks(slots.size());
   // declared after everything its jobs use, so that it stops (and joins them) first
   std::unique_ptr<WorkerPool> pool;
   try {
@@ -398,11 +404,6 @@ nlohmann::json run_match(const MatchConfig& match, const RunOptions& options) {
   } catch (const render::RenderError& e) {
     throw config::Error(options.match_file.string() + ": " + camera_key + ": no OpenGL context for the cameras: " + e.what());
   }
-  std::vector<robots::JointSensorData> joint_sensors(slots.size());
-  std::vector<std::optional<robots::ImuData>> imus(slots.size());
-  std::vector<robots::JointRequest> requests(slots.size());
-  std::vector<double> tick_cpu_s(slots.size(), 0.0);
-  std::vector<WorkerPool::Handle> ticks(slots.size());
   // The control ticks of one agent period run beside the physics steps until their requests are
   // due at the servos (sent + the command latency): the requests reach the world stamped with
   // the tick's time, so the steps see them exactly when they would have without the overlap.
