@@ -122,8 +122,8 @@ struct World::Impl {
       materials.set(Material::Ball, robot, {b.robot_friction, b.robot_restitution, 0.0, 0.0});
       materials.set(Material::Post, robot, {0.5, 0.0, 0.0, 0.0});
       materials.set(Material::Net, robot, {0.5, 0.0, 0.0, 0.0});
-      materials.set(Material::Foot, robot, {0.5, 0.0, 0.0, 0.0});
-      materials.set(Material::Body, robot, {0.5, 0.0, 0.0, 0.0});
+      materials.set(Material::Foot, robot, {spec.robot_contact.friction, 0.0, 0.0, 0.0});
+      materials.set(Material::Body, robot, {spec.robot_contact.friction, 0.0, 0.0, 0.0});
     }
     materials.set(Material::Ball, Material::Post, {g.post_friction, g.post_restitution, 0.0, 0.0});
     materials.set(Material::Prop, Material::Turf, {0.5, 0.0, 0.0, 0.0});

@@ -76,12 +76,22 @@ struct GoalParams {
   }
 };
 
+/// Contacts between robots (feet, legs, arms, trunks: aluminium frames and plastic covers).
+struct RobotContactParams {
+  double friction = 0.5;  ///< a middle value for plastic and aluminium on each other, not measured
+  template <class V>
+  void visit(V& v) {
+    v("friction", friction, {0.0, 3.0});
+  }
+};
+
 struct WorldSpec {
   robots::FieldSpec field;
   PhysicsParams physics;
   TurfParams turf;
   BallParams ball;
   GoalParams goals;
+  RobotContactParams robot_contact;
 
   template <class V>
   void visit(V& v) {
@@ -90,6 +100,7 @@ struct WorldSpec {
     v("turf", turf);
     v("ball", ball);
     v("goals", goals);
+    v("robot_contact", robot_contact);
   }
 };
 
