@@ -52,9 +52,10 @@ void ObstacleTracker::update(const VisionPercepts& percepts) {
       tracks_.push_back(t);
     }
   }
-  for (std::size_t i = 0; i < existing; ++i)
-    if (!taken[i] && robots::footprint_contains(percepts.view_m, tracks_[i].position_robot_m))
-      tracks_[i].confidence -= params_.missed_in_view;
+  if (params_.missed_in_view > 0.0)
+    for (std::size_t i = 0; i < existing; ++i)
+      if (!taken[i] && robots::footprint_contains(percepts.view_m, tracks_[i].position_robot_m))
+        tracks_[i].confidence -= params_.missed_in_view;
   if (tracks_.size() > static_cast<std::size_t>(params_.max_obstacles)) {
     // keep the most confident; stable, so equal confidences keep their order
     std::stable_sort(tracks_.begin(), tracks_.end(),
