@@ -5,7 +5,10 @@ INTER_AREA, as the agent does (agent/vision/network_input.cpp). Targets live at 
 network input (80 x 56 cells); a cell's centre is at (j + 0.5, i + 0.5) in cell units:
 - heatmaps: a Gaussian (peak 1, sigma in cells) per object at its key point: the ball's centre,
   a goalpost's foot, a robot's ground point (between its feet); other robots only, never the
-  camera's own body.
+  camera's own body. Sigma is 1 cell, except for a near robot: there the point between two big
+  feet is ambiguous by more than a cell, and a 1-cell target taught the network a flat, weak
+  peak (most robots within 2 m peaked at 0.2-0.5); its sigma grows with the robot's visible
+  height, ROBOT_SIGMA_PER_HEIGHT of it, up to ROBOT_SIGMA_MAX_CELLS.
 - segmentation: per cell the fractions of background (objects count as background), field and
   line pixels; a cell is `line` when at least LINE_FRACTION of it is line, else the larger of
   background and field.
@@ -20,6 +23,8 @@ NET_W, NET_H = 320, 224
 OUT_W, OUT_H = NET_W // 4, NET_H // 4
 LINE_FRACTION = 0.2
 SIGMA_CELLS = 1.0
+ROBOT_SIGMA_PER_HEIGHT = 0.05
+ROBOT_SIGMA_MAX_CELLS = 2.5
 # an object gets a heatmap peak when this many of its pixels are visible (camera resolution)
 MIN_VISIBLE_PX = {"ball": 6, "goalpost": 20, "robot": 40}
 # a goalpost foot or robot ground point counts only when the object shows within this many
@@ -52,8 +57,16 @@ def keypoint_supported(instance_map, instance, uv, radius_px):
     return bool((instance_map[v0:v1, u0:u1] == instance).any())
 
 
+def robot_sigma_cells(instance_map, instance, height_px):
+    """The target's sigma for a robot: grows with its visible height in cells (see above)."""
+    rows = np.nonzero((instance_map == instance).any(axis=1))[0]
+    height_cells = (rows.max() - rows.min() + 1) * OUT_H / height_px if rows.size else 0.0
+    return float(np.clip(ROBOT_SIGMA_PER_HEIGHT * height_cells, SIGMA_CELLS, ROBOT_SIGMA_MAX_CELLS))
+
+
 def keypoints(annotation, instance_map):
-    """[(class index, u_px, v_px)] at camera resolution for the objects that get a peak."""
+    """[(class index, u_px, v_px, sigma_cells)] at camera resolution for the objects that get a
+    peak."""
     points = []
     for o in annotation["objects"]:
         cls = o["class"]
@@ -69,7 +82,10 @@ def keypoints(annotation, instance_map):
             uv = o["ground_px"]
             if not keypoint_supported(instance_map, o["instance"], uv, KEYPOINT_SUPPORT_PX):
                 continue
-        points.append((CLASS_INDEX[cls], float(uv[0]), float(uv[1])))
+        sigma = SIGMA_CELLS
+        if cls == "robot":
+            sigma = robot_sigma_cells(instance_map, o["instance"], instance_map.shape[0])
+        points.append((CLASS_INDEX[cls], float(uv[0]), float(uv[1]), sigma))
     return points
 
 
@@ -78,24 +94,29 @@ def to_cells(u_px, v_px, width_px, height_px):
 
 
 def render_heatmaps(points_cells, flip=False):
-    """3 x OUT_H x OUT_W Gaussians (max where they overlap) at (class, x_cell, y_cell) points."""
+    """3 x OUT_H x OUT_W Gaussians (max where they overlap) at (class, x_cell, y_cell, sigma_cells)
+    points."""
     heat = np.zeros((3, OUT_H, OUT_W), np.float32)
     xs = np.arange(OUT_W, dtype=np.float32) + 0.5
     ys = np.arange(OUT_H, dtype=np.float32) + 0.5
-    for cls, x, y in points_cells:
+    for cls, x, y, sigma in points_cells:
         if flip:
             x = OUT_W - x
-        g = np.exp(-((xs[None, :] - x) ** 2 + (ys[:, None] - y) ** 2) / (2 * SIGMA_CELLS ** 2))
+        g = np.exp(-((xs[None, :] - x) ** 2 + (ys[:, None] - y) ** 2) / (2 * sigma ** 2))
         np.maximum(heat[cls], g, out=heat[cls])
     return heat
 
 
 class Dataset:
-    """Every image of one make_dataset directory, in memory at network resolution."""
+    """Every image of one or more make_dataset directories, in memory at network resolution."""
 
-    def __init__(self, directory, limit=None):
-        with open(os.path.join(directory, "annotations.jsonl")) as f:
-            annotations = [json.loads(line) for line in f]
+    def __init__(self, directories, limit=None):
+        if isinstance(directories, str):
+            directories = [directories]
+        annotations = []
+        for directory in directories:
+            with open(os.path.join(directory, "annotations.jsonl")) as f:
+                annotations += [(directory, json.loads(line)) for line in f]
         if limit:
             annotations = annotations[:limit]
         n = len(annotations)
@@ -105,7 +126,7 @@ class Dataset:
         self.designs = []
         # ball pixels at network resolution: (row0, col0, mask, rgb) for design substitution
         self.balls = []
-        for i, a in enumerate(annotations):
+        for i, (directory, a) in enumerate(annotations):
             bgr = cv2.imread(os.path.join(directory, a["image"]), cv2.IMREAD_COLOR)
             h, w = bgr.shape[:2]
             self.images[i] = cv2.cvtColor(cv2.resize(bgr, (NET_W, NET_H), interpolation=cv2.INTER_AREA),
@@ -113,7 +134,7 @@ class Dataset:
             class_map = cv2.imread(os.path.join(directory, a["class_map"]), cv2.IMREAD_UNCHANGED)
             instance_map = cv2.imread(os.path.join(directory, a["instance_map"]), cv2.IMREAD_UNCHANGED)
             self.segments[i] = segment_target(class_map)
-            self.points.append([(c,) + to_cells(u, v, w, h) for c, u, v in keypoints(a, instance_map)])
+            self.points.append([(c,) + to_cells(u, v, w, h) + (sigma,) for c, u, v, sigma in keypoints(a, instance_map)])
             self.designs.append(a["ball_design"])
             ball = cv2.resize((instance_map == 1).astype(np.uint8), (NET_W, NET_H), interpolation=cv2.INTER_NEAREST)
             rows, cols = np.nonzero(ball)

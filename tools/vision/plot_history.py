@@ -26,7 +26,7 @@ def main(argv):
     fig, axes = plt.subplots(1, 3, figsize=(12, 3.4))
     for ax, key, title in zip(axes, ("total", "heatmap", "segment"),
                               ("total loss", "heatmap (weighted MSE)", "segmentation (cross-entropy)")):
-        ax.plot(x, [e["train"][key] for e in epochs], "o-", label="train (augmented crops)")
+        ax.plot(x, [e["train"][key] for e in epochs], "o-", label="train (augmented)")
         ax.plot(x, [e["val"][key] for e in epochs], "s-", label="validation (whole frames)")
         for start in stage_starts[1:]:
             ax.axvline(start - 0.5, color="grey", linestyle=":")

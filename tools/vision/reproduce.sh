@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Reproduces the committed light vision model and its figures: dataset -> train -> export ->
-# evaluation (docs/vision.md). On a 2-core machine: about 25 min of rendering, 30 to 70 min of
-# training (as busy as the machine is) and 5 min of evaluation.
+# evaluation (docs/vision.md). On this 2-core machine (2026-12-23): about 12 min of rendering,
+# 45 min of training and 2 min of evaluation.
 #
 #   bash tools/vision/reproduce.sh            # work files under build/vision
 #   WORK=/tmp/vision bash tools/vision/reproduce.sh
@@ -24,13 +24,16 @@ mkdir -p "$WORK"
 # llvmpipe on the calling thread: the output does not depend on it
 export LP_NUM_THREADS=0
 build/bin/make_dataset --seed 101 --images 6000 --ball-designs "$TRAIN_DESIGNS" --out "$WORK/train"
+build/bin/make_dataset --seed 103 --images 6000 --ball-designs "$TRAIN_DESIGNS" --out "$WORK/train2"
 build/bin/make_dataset --seed 102 --images 400 --ball-designs "$TRAIN_DESIGNS" --out "$WORK/val"
 
-# two stages, each with its own one-cycle learning rate: 3 epochs from scratch, 4 more from there
-nice -n 10 "$PYTHON" tools/vision/train.py --train "$WORK/train" --val "$WORK/val" --size light --epochs 3 \
-  --lr 3e-3 --threads 2 --seed 1 --out "$WORK/run_light"
-nice -n 10 "$PYTHON" tools/vision/train.py --train "$WORK/train" --val "$WORK/val" --size light --epochs 4 \
-  --lr 1.5e-3 --threads 2 --seed 2 --init-from "$WORK/run_light/checkpoint.pt" --out "$WORK/run_light2"
+# two stages on whole frames, each with its own one-cycle learning rate: 8 epochs from scratch on
+# the first 6000 images, 8 more from there on all 12000
+nice -n 10 "$PYTHON" tools/vision/train.py --train "$WORK/train" --val "$WORK/val" --size light --epochs 8 \
+  --crop-height 224 --crop-width 320 --lr 3e-3 --threads 2 --seed 1 --out "$WORK/run_light"
+nice -n 10 "$PYTHON" tools/vision/train.py --train "$WORK/train" "$WORK/train2" --val "$WORK/val" --size light \
+  --epochs 8 --crop-height 224 --crop-width 320 --lr 1.5e-3 --threads 2 --seed 2 \
+  --init-from "$WORK/run_light/checkpoint.pt" --out "$WORK/run_light2"
 "$PYTHON" tools/vision/export.py --size light --checkpoint "$WORK/run_light2/checkpoint.pt" \
   --out agent/vision/models/vision_light.onnx
 "$PYTHON" tools/vision/plot_history.py docs/vision_loss.png "$WORK/run_light/history.json" \

@@ -9,7 +9,8 @@ contrast and saturation, ball-design substitution (the ball repainted with anoth
 image's design or a random synthetic one, keeping its shading), and random crops: the network is
 fully convolutional, and on this 2-core CPU a crop of CROP_H x CROP_W (a multiple of 32, at
 4-pixel offsets so that targets stay cell-aligned) trains about four times faster per image
-than the whole frame; half of the crops are placed over the ball when there is one.
+than the whole frame; crops are placed over the ball or a robot's ground point (--crop-ball,
+--crop-robot) when there is one.
 
 Writes OUT/checkpoint.pt (last epoch), OUT/history.json (losses per epoch) and OUT/train.log.
 With --init-from CKPT a run continues from another run's weights with its own learning-rate
@@ -31,12 +32,20 @@ from model import VisionNet, parameter_count
 
 
 def crop_origin(ds, index, rng, args):
-    """Top-left corner (row, col) of the crop in network pixels, a multiple of 4."""
+    """Top-left corner (row, col) of the crop in network pixels, a multiple of 4: over the ball
+    (--crop-ball of the crops, when there is one), over a robot's ground point (--crop-robot,
+    when there is one; near robots fill the frame and a random crop rarely holds their feet) or
+    anywhere."""
     rows, cols = (data.NET_H - args.crop_height) // 4, (data.NET_W - args.crop_width) // 4
-    balls = [p for p in ds.points[index] if p[0] == 0]
-    if balls and rng.random() < 0.5:
-        _, x, y = balls[0]
-        # the ball's cell lies inside the crop, at least two cells from its edge where possible
+    draw = rng.random()
+    targets = []
+    if draw < args.crop_ball:
+        targets = [p for p in ds.points[index] if p[0] == 0]
+    elif draw < args.crop_ball + args.crop_robot:
+        targets = [p for p in ds.points[index] if p[0] == 2]
+    if targets:
+        _, x, y, _ = targets[rng.integers(len(targets))]
+        # the target's cell lies inside the crop, at least two cells from its edge where possible
         col = int(np.clip(x - 2 - rng.integers(0, max(1, args.crop_width // 4 - 4)), 0, cols))
         row = int(np.clip(y - 2 - rng.integers(0, max(1, args.crop_height // 4 - 4)), 0, rows))
     else:
@@ -112,7 +121,7 @@ def evaluate(net, ds, args):
 
 def main(argv):
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    parser.add_argument("--train", required=True)
+    parser.add_argument("--train", required=True, nargs="+", help="one or more make_dataset directories")
     parser.add_argument("--val", required=True)
     parser.add_argument("--out", required=True)
     parser.add_argument("--size", default="light", choices=["light", "resnet18"])
@@ -127,6 +136,8 @@ def main(argv):
     parser.add_argument("--substitute-p", type=float, default=0.6)
     parser.add_argument("--crop-height", type=int, default=128)
     parser.add_argument("--crop-width", type=int, default=160)
+    parser.add_argument("--crop-ball", type=float, default=0.5, help="share of crops placed over the ball")
+    parser.add_argument("--crop-robot", type=float, default=0.0, help="share of crops placed over a robot")
     parser.add_argument("--limit", type=int, help="use only the first N training images")
     parser.add_argument("--val-limit", type=int, default=200, help="use only the first N validation images")
     parser.add_argument("--threads", type=int, default=2)
