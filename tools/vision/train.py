@@ -6,11 +6,13 @@ Loss: weight_heatmap * weighted MSE of the heatmaps + weight_segment * cross-ent
 segmentation. The heatmap MSE weighs each cell by 1 + peak_weight * target, so that the few cells
 near objects are not drowned by the empty ones. Augmentation: horizontal flip, brightness,
 contrast and saturation, ball-design substitution (the ball repainted with another training
-image's design or a random synthetic one, keeping its shading), and random crops: the network is
-fully convolutional, and on this 2-core CPU a crop of CROP_H x CROP_W (a multiple of 32, at
-4-pixel offsets so that targets stay cell-aligned) trains about four times faster per image
-than the whole frame; crops are placed over the ball or a robot's ground point (--crop-ball,
---crop-robot) when there is one.
+image's design or a random synthetic one, keeping its shading), and optionally random crops:
+the network is fully convolutional, and a crop of CROP_H x CROP_W (a multiple of 32, at 4-pixel
+offsets so that targets stay cell-aligned) trains faster per image than the whole frame (2.5 x
+for 128 x 160 on the 2-core machine of 2026-12-23); crops are placed over the ball or a robot's
+ground point (--crop-ball, --crop-robot) when there is one. tools/vision/reproduce.sh trains on
+whole frames (--crop-height 224 --crop-width 320), which keep a near robot and the background
+above the field in view.
 
 Writes OUT/checkpoint.pt (last epoch), OUT/history.json (losses per epoch) and OUT/train.log.
 With --init-from CKPT a run continues from another run's weights with its own learning-rate
