@@ -57,10 +57,10 @@ def keypoint_supported(instance_map, instance, uv, radius_px):
     return bool((instance_map[v0:v1, u0:u1] == instance).any())
 
 
-def robot_sigma_cells(instance_map, instance, height_px):
+def robot_sigma_cells(instance_map, instance):
     """The target's sigma for a robot: grows with its visible height in cells (see above)."""
     rows = np.nonzero((instance_map == instance).any(axis=1))[0]
-    height_cells = (rows.max() - rows.min() + 1) * OUT_H / height_px if rows.size else 0.0
+    height_cells = (rows.max() - rows.min() + 1) * OUT_H / instance_map.shape[0] if rows.size else 0.0
     return float(np.clip(ROBOT_SIGMA_PER_HEIGHT * height_cells, SIGMA_CELLS, ROBOT_SIGMA_MAX_CELLS))
 
 
@@ -84,7 +84,7 @@ def keypoints(annotation, instance_map):
                 continue
         sigma = SIGMA_CELLS
         if cls == "robot":
-            sigma = robot_sigma_cells(instance_map, o["instance"], instance_map.shape[0])
+            sigma = robot_sigma_cells(instance_map, o["instance"])
         points.append((CLASS_INDEX[cls], float(uv[0]), float(uv[1]), sigma))
     return points
 

@@ -8,9 +8,9 @@ near objects are not drowned by the empty ones. Augmentation: horizontal flip, b
 contrast and saturation, ball-design substitution (the ball repainted with another training
 image's design or a random synthetic one, keeping its shading), and optionally random crops:
 the network is fully convolutional, and a crop of CROP_H x CROP_W (a multiple of 32, at 4-pixel
-offsets so that targets stay cell-aligned) trains faster per image than the whole frame (2.5 x
-for 128 x 160 on the 2-core machine of 2026-12-23); crops are placed over the ball or a robot's
-ground point (--crop-ball, --crop-robot) when there is one. tools/vision/reproduce.sh trains on
+offsets so that targets stay cell-aligned) trains faster per image than the whole frame (about
+2.7 x for 128 x 160 on the 2-core machine of 2026-12-23); half of the crops are placed over the
+ball when there is one. tools/vision/reproduce.sh trains on
 whole frames (--crop-height 224 --crop-width 320), which keep a near robot and the background
 above the field in view.
 
@@ -34,17 +34,10 @@ from model import VisionNet, parameter_count
 
 
 def crop_origin(ds, index, rng, args):
-    """Top-left corner (row, col) of the crop in network pixels, a multiple of 4: over the ball
-    (--crop-ball of the crops, when there is one), over a robot's ground point (--crop-robot,
-    when there is one; near robots fill the frame and a random crop rarely holds their feet) or
-    anywhere."""
+    """Top-left corner (row, col) of the crop in network pixels, a multiple of 4: over the ball for
+    half of the crops when there is one, else anywhere."""
     rows, cols = (data.NET_H - args.crop_height) // 4, (data.NET_W - args.crop_width) // 4
-    draw = rng.random()
-    targets = []
-    if draw < args.crop_ball:
-        targets = [p for p in ds.points[index] if p[0] == 0]
-    elif draw < args.crop_ball + args.crop_robot:
-        targets = [p for p in ds.points[index] if p[0] == 2]
+    targets = [p for p in ds.points[index] if p[0] == 0] if rng.random() < 0.5 else []
     if targets:
         _, x, y, _ = targets[rng.integers(len(targets))]
         # the target's cell lies inside the crop, at least two cells from its edge where possible
@@ -138,8 +131,6 @@ def main(argv):
     parser.add_argument("--substitute-p", type=float, default=0.6)
     parser.add_argument("--crop-height", type=int, default=128)
     parser.add_argument("--crop-width", type=int, default=160)
-    parser.add_argument("--crop-ball", type=float, default=0.5, help="share of crops placed over the ball")
-    parser.add_argument("--crop-robot", type=float, default=0.0, help="share of crops placed over a robot")
     parser.add_argument("--limit", type=int, help="use only the first N training images")
     parser.add_argument("--val-limit", type=int, default=200, help="use only the first N validation images")
     parser.add_argument("--threads", type=int, default=2)
